@@ -1,0 +1,11 @@
+format: jb-book
+root: intro
+parts:
+  - caption: "Part I: the Lynxmotion AL5B serial arm"
+    numbered: true
+    chapters:
+      - file: chapters/01_forward_kinematics
+  - caption: Appendix
+    chapters:
+      - file: appendix/errata
+      - file: appendix/references

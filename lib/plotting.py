@@ -1,0 +1,210 @@
+"""Every drawing and animation of the book. Math lives in the other modules; this one only draws.
+
+Drawing functions take an axis and return their artists, so an animation or a slider can move
+them in place; they never call ``plt.figure`` or ``plt.show``. The ``*_figure`` helpers make a
+whole figure and return it.
+"""
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.animation import FuncAnimation
+
+from lib import lynxmotion
+
+AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
+ARM_COLOUR = "0.25"
+REACH = lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5  # from the shoulder [m]
+
+
+def setup_arm_axes(ax, *, reach=REACH, elev=25, azim=-60):
+    """Fix limits, equal aspect, labels and view of a 3-D axis for the AL5B."""
+    ax.set_xlim(-reach, reach)
+    ax.set_ylim(-reach, reach)
+    ax.set_zlim(0.0, lynxmotion.D1 + reach)
+    ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach))
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.view_init(elev=elev, azim=azim)
+    return ax
+
+
+def _triad_segments(T, length):
+    origin = T[:3, 3]
+    return [(origin, origin + length * T[:3, k]) for k in range(3)]
+
+
+def draw_frame(ax, T, label=None, *, length=0.04, label_offset=(0.0, 0.0, 0.0)):
+    """Draw frame ``T`` (4x4) as an x/y/z triad (red, green, blue) with an optional label.
+
+    Returns the list of artists: three lines, then the label text if any.
+    """
+    artists = []
+    for (p0, p1), colour in zip(_triad_segments(T, length), AXIS_COLOURS, strict=True):
+        (line,) = ax.plot(*np.stack([p0, p1]).T, color=colour, lw=1.5)
+        artists.append(line)
+    if label is not None:
+        x, y, z = T[:3, 3] + np.asarray(label_offset)
+        artists.append(ax.text(x, y, z, label, fontsize=8))
+    return artists
+
+
+def _move_frame(artists, T, length, label_offset):
+    for line, (p0, p1) in zip(artists[:3], _triad_segments(T, length), strict=True):
+        line.set_data_3d(*np.stack([p0, p1]).T)
+    if len(artists) > 3:
+        x, y, z = T[:3, 3] + np.asarray(label_offset)
+        artists[3].set_position((x, y))
+        artists[3].set_3d_properties(z, None)
+
+
+def _label_offsets(F):
+    # frames 1 and 2 share the shoulder: lift the label of frame 2 so both can be read
+    offsets = np.zeros((len(F), 3))
+    offsets[:, 2] = 0.01
+    offsets[2, 2] = 0.035
+    return offsets
+
+
+def draw_arm(ax, q, *, show_frames=True, frame_length=0.04, colour=ARM_COLOUR, alpha=1.0):
+    """Draw the AL5B at joint angles ``q`` (5,) [rad] on a 3-D axis.
+
+    The links are the segments between consecutive frame origins (base column, upper arm,
+    forearm, wrist to gripper point). With ``show_frames`` every frame {0}..{5} is drawn as a
+    labelled triad.
+
+    Returns
+    -------
+    dict
+        ``"links"`` (Line3D), ``"frames"`` (list of artist lists, one per frame, or empty),
+        ``"frame_length"``; pass it to :func:`update_arm` to move the arm.
+    """
+    F = lynxmotion.frames(q)
+    origins = F[:, :3, 3]
+    (links,) = ax.plot(*origins.T, "-o", color=colour, lw=4, ms=6, alpha=alpha,
+                       markerfacecolor="white", solid_capstyle="round")
+    triads = []
+    if show_frames:
+        offsets = _label_offsets(F)
+        for i, T in enumerate(F):
+            triads.append(draw_frame(ax, T, f"{{{i}}}", length=frame_length,
+                                     label_offset=offsets[i]))
+    return {"links": links, "frames": triads, "frame_length": frame_length}
+
+
+def update_arm(artists, q):
+    """Move an arm drawn by :func:`draw_arm` to joint angles ``q`` (5,) [rad], in place."""
+    F = lynxmotion.frames(q)
+    artists["links"].set_data_3d(*F[:, :3, 3].T)
+    offsets = _label_offsets(F)
+    for i, triad in enumerate(artists["frames"]):
+        _move_frame(triad, F[i], artists["frame_length"], offsets[i])
+    return artists
+
+
+def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), **view):
+    """A figure of the arm at ``q`` (5,) [rad], frames drawn; returns ``(fig, ax, artists)``."""
+    fig = plt.figure(figsize=figsize)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    artists = draw_arm(ax, q, show_frames=show_frames)
+    if title:
+        ax.set_title(title)
+    return fig, ax, artists
+
+
+def configurations_figure(qs, labels, *, figsize=(6.0, 5.0), **view):
+    """Several arm configurations ``qs`` (k, 5) [rad] overlaid, their tool points labelled."""
+    fig = plt.figure(figsize=figsize)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    colours = plt.cm.viridis(np.linspace(0.0, 0.85, len(qs)))
+    for q, label, colour in zip(qs, labels, colours, strict=True):
+        draw_arm(ax, q, show_frames=False, colour=colour)
+        ax.text(*lynxmotion.position(q) + [0.0, 0.0, 0.015], label, fontsize=8, color=colour)
+    return fig, ax
+
+
+def animate_arm(q_path, *, show_frames=False, trail=True, interval=80, figsize=(4.2, 4.0),
+                dpi=72, title=None, **view):
+    """Animate the arm along joint vectors ``q_path`` (frames, 5) [rad].
+
+    The tool point leaves a trail when ``trail`` is set. Returns the ``FuncAnimation``; show it
+    with :func:`animation_html`.
+    """
+    q_path = np.asarray(q_path, dtype=float)
+    fig = plt.figure(figsize=figsize, dpi=dpi)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    if title:
+        ax.set_title(title, fontsize=10)
+    artists = draw_arm(ax, q_path[0], show_frames=show_frames)
+    tool = lynxmotion.position(q_path)
+    (path_line,) = ax.plot([], [], [], color="tab:orange", lw=1.5)
+
+    def step(k):
+        update_arm(artists, q_path[k])
+        if trail:
+            path_line.set_data_3d(*tool[: k + 1].T)
+        return [artists["links"], path_line]
+
+    fig.tight_layout()
+    return FuncAnimation(fig, step, frames=len(q_path), interval=interval, blit=False)
+
+
+def animation_html(anim):
+    """The animation as a self-contained JavaScript player (plays in the static book)."""
+    from IPython.display import HTML
+
+    html = anim.to_jshtml()
+    plt.close(anim._fig)
+    return HTML(html)
+
+
+def _arm_plane(points, q1):
+    """Signed distance from the base axis within each point's arm plane, and height."""
+    rho = np.cos(q1) * points[:, 0] + np.sin(q1) * points[:, 1]
+    return rho, points[:, 2]
+
+
+def workspace_figure(points, q, *, figsize=(13.0, 4.2), s=0.3):
+    """The sampled workspace: 3-D scatter, top view (x-y) and side section in the arm plane.
+
+    ``points`` (N, 3) [m] are the tool positions of the configurations ``q`` (N, 5) [rad]; the
+    section plots every point in its own arm plane (distance from the base axis along
+    ``(cos q1, sin q1)`` against height), coloured by q1.
+    """
+    fig = plt.figure(figsize=figsize)
+    q1 = np.degrees(q[:, 0])
+    ax3 = setup_arm_axes(fig.add_subplot(1, 3, 1, projection="3d"))
+    ax3.scatter(*points.T, c=q1, s=s, cmap="coolwarm", alpha=0.4, linewidths=0)
+    ax3.set_title("3-D view")
+    ax_top = fig.add_subplot(1, 3, 2)
+    sc = ax_top.scatter(points[:, 0], points[:, 1], c=q1, s=s, cmap="coolwarm", linewidths=0)
+    ax_top.set(aspect="equal", xlabel="x [m]", ylabel="y [m]", title="top view")
+    ax_side = fig.add_subplot(1, 3, 3)
+    rho, z = _arm_plane(points, q[:, 0])
+    ax_side.scatter(rho, z, s=s, c="k", alpha=0.3, linewidths=0)
+    ax_side.plot([0, 0], [0, lynxmotion.D1], color=ARM_COLOUR, lw=4)
+    ax_side.set(aspect="equal", xlabel="distance from base axis in the arm plane [m]",
+                ylabel="z [m]", title="section in the arm plane")
+    fig.colorbar(sc, ax=[ax_top, ax_side], label="q1 [deg]", shrink=0.8)
+    return fig
+
+
+def animate_workspace_sweep(points, q, *, interval=200, figsize=(4.2, 4.0), dpi=72, s=0.4):
+    """Animate the workspace filling in as q1 sweeps its range: one frame per sampled q1."""
+    q1_values = np.unique(q[:, 0])
+    fig = plt.figure(figsize=figsize, dpi=dpi)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), elev=30, azim=-50)
+    done = ax.scatter([], [], [], s=s, color="0.6", alpha=0.3, linewidths=0)
+    current = ax.scatter([], [], [], s=s, color="tab:red", linewidths=0)
+    title = ax.set_title("", fontsize=10)
+
+    def step(k):
+        seen = q[:, 0] <= q1_values[k] + 1e-12
+        now = np.isclose(q[:, 0], q1_values[k])
+        done._offsets3d = tuple(points[seen & ~now].T)
+        current._offsets3d = tuple(points[now].T)
+        title.set_text(f"q1 = {np.degrees(q1_values[k]):6.1f} deg")
+        return [done, current, title]
+
+    fig.tight_layout()
+    return FuncAnimation(fig, step, frames=len(q1_values), interval=interval, blit=False)

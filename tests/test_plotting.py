@@ -1,0 +1,41 @@
+import re
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from lib import lynxmotion, plotting, widgets
+
+
+def test_draw_arm_puts_the_links_through_the_frame_origins():
+    fig, ax, artists = plotting.arm_figure(np.radians([30, 60, -40, -50, 10]))
+    q = np.radians([-20, 120, -90, -30, 0])
+    plotting.update_arm(artists, q)
+    xs, ys, zs = artists["links"].get_data_3d()
+    assert_allclose(np.stack([xs, ys, zs], -1), lynxmotion.frames(q)[:, :3, 3])
+    assert len(artists["frames"]) == 6
+    assert [t[3].get_text() for t in artists["frames"]] == [f"{{{i}}}" for i in range(6)]
+    # the z axis triad of the tool frame points along the approach vector
+    z5 = np.stack(artists["frames"][5][2].get_data_3d(), -1)
+    assert_allclose(z5[1] - z5[0], 0.04 * lynxmotion.fk(q)[:3, 2], atol=1e-12)
+    plt.close(fig)
+
+
+def test_animation_has_one_frame_per_configuration_and_moves_the_arm():
+    path = np.radians(np.linspace([0, 90, -90, -45, 0], [60, 45, -30, -60, 0], 4))
+    html = plotting.animation_html(plotting.animate_arm(path)).data
+    frames = re.findall(r'frames\[(\d+)\] = "(data:image/[a-z]+;base64,[^"]+)"', html)
+    assert [int(k) for k, _ in frames] == [0, 1, 2, 3]
+    assert len({image for _, image in frames}) == 4  # every step draws something new
+    assert not plt.get_fignums()  # the figure is closed, so no stray still is shown
+
+
+def test_arm_panel_rejects_start_outside_the_limits():
+    with pytest.raises(ValueError, match=r"q0_deg\[1\]"):
+        widgets.arm_panel((0, -30, 0, -45, 0))
+    panel = widgets.arm_panel()
+    sliders = panel.children[0].children
+    assert [(s.min, s.max) for s in sliders] == [(-90, 90), (0, 180), (-135, 45), (-180, 0),
+                                                 (-90, 90)]
+    plt.close("all")
