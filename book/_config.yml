@@ -9,7 +9,7 @@ execute:
   execute_notebooks: force
   timeout: 300
   allow_errors: false
-  stderr_output: show
+  stderr_output: warn
 
 parse:
   myst_enable_extensions:

@@ -16,12 +16,12 @@ ARM_COLOUR = "0.25"
 REACH = lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5  # from the shoulder [m]
 
 
-def setup_arm_axes(ax, *, reach=REACH, elev=25, azim=-60):
+def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60):
     """Fix limits, equal aspect, labels and view of a 3-D axis for the AL5B."""
     ax.set_xlim(-reach, reach)
     ax.set_ylim(-reach, reach)
-    ax.set_zlim(0.0, lynxmotion.D1 + reach)
-    ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach))
+    ax.set_zlim(z_min, lynxmotion.D1 + reach)
+    ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach - z_min))
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
@@ -150,10 +150,15 @@ def animate_arm(q_path, *, show_frames=False, trail=True, interval=80, figsize=(
 
 
 def animation_html(anim):
-    """The animation as a self-contained JavaScript player (plays in the static book)."""
+    """The animation as a self-contained JavaScript player (plays in the static book).
+
+    Frames are embedded as JPEG, about a third of the size of PNG for these drawings, so a
+    chapter page with a few animations stays well under 5 MB.
+    """
     from IPython.display import HTML
 
-    html = anim.to_jshtml()
+    with plt.rc_context({"animation.frame_format": "jpeg"}):
+        html = anim.to_jshtml()
     plt.close(anim._fig)
     return HTML(html)
 
@@ -164,44 +169,54 @@ def _arm_plane(points, q1):
     return rho, points[:, 2]
 
 
-def workspace_figure(points, q, *, figsize=(13.0, 4.2), s=0.3):
+def workspace_figure(points, q, *, figsize=(14.0, 4.6), s=0.3):
     """The sampled workspace: 3-D scatter, top view (x-y) and side section in the arm plane.
 
     ``points`` (N, 3) [m] are the tool positions of the configurations ``q`` (N, 5) [rad]; the
     section plots every point in its own arm plane (distance from the base axis along
     ``(cos q1, sin q1)`` against height), coloured by q1.
     """
-    fig = plt.figure(figsize=figsize)
+    fig = plt.figure(figsize=figsize, layout="constrained")
+    fig.get_layout_engine().set(wspace=0.08)
+    grid = fig.add_gridspec(1, 3, width_ratios=(1.15, 1.0, 1.0))
     q1 = np.degrees(q[:, 0])
-    ax3 = setup_arm_axes(fig.add_subplot(1, 3, 1, projection="3d"))
-    ax3.scatter(*points.T, c=q1, s=s, cmap="coolwarm", alpha=0.4, linewidths=0)
+    z_min = min(0.0, points[:, 2].min())
+    ax3 = setup_arm_axes(fig.add_subplot(grid[0], projection="3d"), z_min=z_min, elev=30, azim=-50)
+    ax3.scatter(*points[::2].T, c=q1[::2], s=1.0, cmap="coolwarm", alpha=0.5, linewidths=0)
     ax3.set_title("3-D view")
-    ax_top = fig.add_subplot(1, 3, 2)
+    ax_top = fig.add_subplot(grid[1])
     sc = ax_top.scatter(points[:, 0], points[:, 1], c=q1, s=s, cmap="coolwarm", linewidths=0)
     ax_top.set(aspect="equal", xlabel="x [m]", ylabel="y [m]", title="top view")
-    ax_side = fig.add_subplot(1, 3, 3)
+    ax_side = fig.add_subplot(grid[2])
     rho, z = _arm_plane(points, q[:, 0])
     ax_side.scatter(rho, z, s=s, c="k", alpha=0.3, linewidths=0)
     ax_side.plot([0, 0], [0, lynxmotion.D1], color=ARM_COLOUR, lw=4)
-    ax_side.set(aspect="equal", xlabel="distance from base axis in the arm plane [m]",
+    ax_side.set(aspect="equal", xlabel="along the arm plane, from the base axis [m]",
                 ylabel="z [m]", title="section in the arm plane")
-    fig.colorbar(sc, ax=[ax_top, ax_side], label="q1 [deg]", shrink=0.8)
+    fig.colorbar(sc, ax=ax_side, label="q1 [deg]", shrink=0.8)
     return fig
 
 
-def animate_workspace_sweep(points, q, *, interval=200, figsize=(4.2, 4.0), dpi=72, s=0.4):
-    """Animate the workspace filling in as q1 sweeps its range: one frame per sampled q1."""
+def animate_workspace_sweep(points, q, *, interval=250, figsize=(4.6, 4.4), dpi=72, thin=3):
+    """Animate the workspace filling in as q1 sweeps its range: one frame per sampled q1.
+
+    The section at the current q1 is drawn in full (red); of the sections already swept, every
+    ``thin``-th point (grey), which keeps the drawing fast and readable.
+    """
     q1_values = np.unique(q[:, 0])
     fig = plt.figure(figsize=figsize, dpi=dpi)
-    ax = setup_arm_axes(fig.add_subplot(projection="3d"), elev=30, azim=-50)
-    done = ax.scatter([], [], [], s=s, color="0.6", alpha=0.3, linewidths=0)
-    current = ax.scatter([], [], [], s=s, color="tab:red", linewidths=0)
-    title = ax.set_title("", fontsize=10)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), z_min=min(0.0, points[:, 2].min()),
+                        elev=30, azim=-50)
+    done = ax.scatter([], [], [], s=1.0, color="0.45", alpha=0.35, linewidths=0)
+    current = ax.scatter([], [], [], s=2.0, color="tab:red", linewidths=0)
+    title = fig.text(0.5, 0.94, "", ha="center", fontsize=10)
+    every = np.zeros(len(q), dtype=bool)
+    every[::thin] = True
 
     def step(k):
-        seen = q[:, 0] <= q1_values[k] + 1e-12
         now = np.isclose(q[:, 0], q1_values[k])
-        done._offsets3d = tuple(points[seen & ~now].T)
+        before = (q[:, 0] < q1_values[k]) & ~now & every
+        done._offsets3d = tuple(points[before].T)
         current._offsets3d = tuple(points[now].T)
         title.set_text(f"q1 = {np.degrees(q1_values[k]):6.1f} deg")
         return [done, current, title]
