@@ -32,7 +32,10 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  extra_extensions:
+    - sphinx-mathjax-offline
   config:
+    nb_render_markdown_format: myst
     numfig: true
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year

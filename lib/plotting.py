@@ -16,12 +16,12 @@ ARM_COLOUR = "0.25"
 REACH = lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5  # from the shoulder [m]
 
 
-def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60):
+def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60, zoom=1.15):
     """Fix limits, equal aspect, labels and view of a 3-D axis for the AL5B."""
     ax.set_xlim(-reach, reach)
     ax.set_ylim(-reach, reach)
     ax.set_zlim(z_min, lynxmotion.D1 + reach)
-    ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach - z_min))
+    ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach - z_min), zoom=zoom)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
