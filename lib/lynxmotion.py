@@ -174,3 +174,253 @@ def workspace(samples=18):
     One batched call of :func:`fk`: no Python loop over configurations.
     """
     return position(workspace_configurations(samples))
+
+
+# --------------------------------------------------------------------------------------------
+# Inverse kinematics
+# --------------------------------------------------------------------------------------------
+
+#: Slots of the batched inverse kinematics, in order (see :func:`ik_batch`).
+IK_BRANCHES = ("forward, elbow up", "forward, elbow down", "back, elbow up", "back, elbow down")
+
+#: ``|cos q3|`` within this of 1 counts as the edge of reach: the two elbows coincide there.
+EDGE_TOL = 1e-12
+#: A gripper point closer than this to the base axis [m] counts as on it (q1 is then free);
+#: likewise a wrist point this close to the shoulder (q2 is then free).
+AXIS_TOL = 1e-12
+
+
+def wrap(angle):
+    """Angles wrapped to (-pi, pi].
+
+    Examples
+    --------
+    >>> (wrap(np.radians([180, -180, 270, 0, -90])) / np.pi).round(12).tolist()
+    [1.0, 1.0, -0.5, 0.0, -0.5]
+    """
+    wrapped = np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2 * np.pi)
+    # mod can round up to exactly 2 pi, which would give -pi
+    return np.where(wrapped <= -np.pi, wrapped + 2 * np.pi, wrapped)
+
+
+def _solve(p, q1_forward, psi, roll):
+    """Core of the inverse kinematics, batched over N targets and the two waist families.
+
+    ``p`` (N, 3) gripper points, ``q1_forward`` (N,) the waist angle of the forward family,
+    ``psi`` and ``roll`` (N, 2) the pitch and q5 of each family. Returns ``q`` (N, 4, 5) with
+    NaN where a slot has no solution, and the mask ``ok`` (N, 4).
+    """
+    n = p.shape[0]
+    rho = np.hypot(p[:, 0], p[:, 1])
+    q1 = np.stack([q1_forward, q1_forward + np.pi], axis=1)  # (N, 2)
+    w = np.stack([rho, -rho], axis=1)  # gripper's distance from the axis, along (c1, s1)
+    # wrist point in the arm plane: step back from the gripper point by d5 along z5
+    u = w + D5 * np.sin(psi)
+    v = p[:, 2:3] - D1 - D5 * np.cos(psi)
+    # planar two-link problem: u = a3 c2 + a4 c23, v = a3 s2 + a4 s23
+    c3 = (u**2 + v**2 - A3**2 - A4**2) / (2 * A3 * A4)
+    reachable = np.abs(c3) <= 1 + EDGE_TOL
+    edge = reachable & (np.abs(c3) >= 1 - EDGE_TOL)
+    c3 = np.clip(c3, -1.0, 1.0)
+    s3_abs = np.sqrt(1.0 - c3**2)
+    s3_abs[edge] = 0.0
+    # "elbow up": the elbow above the straight line from shoulder to wrist, i.e. s3 * u < 0
+    # (when the wrist is straight above or below the shoulder, u = 0, up means s3 <= 0)
+    side = np.where(u < 0, 1.0, -1.0)
+    s3 = np.stack([side * s3_abs, -side * s3_abs], axis=2)  # (N, 2 families, 2 elbows)
+    q3 = np.arctan2(s3, c3[..., None])
+    toward_wrist = np.where(np.hypot(u, v) > AXIS_TOL, np.arctan2(v, u), 0.0)
+    q2 = toward_wrist[..., None] - np.arctan2(A4 * s3, A3 + A4 * c3[..., None])
+    q4 = psi[..., None] - q2 - q3
+    q = np.stack(
+        [
+            np.broadcast_to(q1[..., None], q2.shape),
+            q2,
+            q3,
+            q4,
+            np.broadcast_to(roll[..., None], q2.shape),
+        ],
+        axis=-1,
+    )  # (N, 2, 2, 5)
+    ok = np.stack([reachable, reachable & ~edge], axis=2)
+    q = wrap(q).reshape(n, 4, 5)
+    ok = ok.reshape(n, 4)
+    q[~ok] = np.nan
+    return q, ok
+
+
+def _q1_from_position(p):
+    rho = np.hypot(p[:, 0], p[:, 1])
+    return np.where(rho > AXIS_TOL, np.arctan2(p[:, 1], p[:, 0]), 0.0)
+
+
+def ik_batch(positions, pitch, roll=0.0):
+    """Every IK solution for many targets at once, in four fixed slots per target.
+
+    Parameters
+    ----------
+    positions : array_like, shape (N, 3)
+        Gripper points ``p`` [m] in the base frame.
+    pitch : float or array_like, shape (N,)
+        Pitch ``psi = q2 + q3 + q4`` [rad] of each target.
+    roll : float or array_like, shape (N,)
+        The wrist roll ``q5`` [rad].
+
+    Returns
+    -------
+    q : ndarray, shape (N, 4, 5)
+        Joint vectors [rad], wrapped to (-pi, pi], in the slots of :data:`IK_BRANCHES`:
+        forward family (``q1 = atan2(p_y, p_x)``) elbow up, elbow down, then the back family
+        (``q1 + pi``, the arm reaching back over its base) elbow up, elbow down. "Elbow up"
+        means the elbow lies above the straight line from the shoulder to the wrist. A slot
+        with no solution is NaN.
+    ok : ndarray of bool, shape (N, 4)
+        Which slots hold a solution. At the edge of a family's reach the two elbows coincide
+        and only the elbow-up slot is filled.
+
+    Raises
+    ------
+    ValueError
+        If ``positions`` is not (N, 3), ``pitch`` or ``roll`` does not match N, or any value
+        is not finite.
+
+    Notes
+    -----
+    Report eqs. 1.16-1.20, corrected. The waist angle comes from the gripper point's
+    projection on the base plane; the wrist point is the gripper point moved back by ``d5``
+    along the approach axis, ``(u, v) = (w + d5 sin psi, p_z - d1 - d5 cos psi)`` in the arm's
+    plane, with ``w = +-sqrt(p_x^2 + p_y^2)`` for the two families; the shoulder and elbow
+    solve the planar two-link problem ``u = a3 c2 + a4 c23``, ``v = a3 s2 + a4 s23``; then
+    ``q4 = psi - q2 - q3`` and ``q5 = roll``. Two conventions cover the degenerate cases:
+    a gripper point on the base axis (within :data:`AXIS_TOL`) can be reached with any
+    ``q1``, and gets ``q1 = 0`` (forward) and ``pi`` (back); a wrist point at the shoulder
+    (possible because ``a3 = a4``) can be reached with any ``q2``, and gets ``q2 = 0``.
+    """
+    p = finite_array(positions, "positions", last=3)
+    if p.ndim != 2:
+        raise ValueError(f"positions must have shape (N, 3), got shape {p.shape}")
+    n = p.shape[0]
+    psi = finite_array(pitch, "pitch")
+    r = finite_array(roll, "roll")
+    for name, value in (("pitch", psi), ("roll", r)):
+        if value.ndim > 1 or (value.ndim == 1 and value.shape[0] != n):
+            raise ValueError(f"{name} must be a scalar or have shape ({n},), got {value.shape}")
+    psi = np.broadcast_to(psi, (n,))
+    r = np.broadcast_to(r, (n,))
+    both = np.stack([psi, psi], axis=1)
+    rolls = np.stack([r, r], axis=1)
+    return _solve(p, _q1_from_position(p), both, rolls)
+
+
+def ik(position, pitch, roll=0.0):
+    """Every joint vector that puts the gripper at ``position`` with pitch ``pitch``.
+
+    Parameters
+    ----------
+    position : array_like, shape (3,)
+        The gripper point ``p`` [m] in the base frame.
+    pitch : float
+        ``psi = q2 + q3 + q4`` [rad]; ``-pi/2`` is a horizontal approach.
+    roll : float
+        The wrist roll ``q5`` [rad].
+
+    Returns
+    -------
+    ndarray, shape (k, 5)
+        The ``k`` solutions (0 to 4) [rad], in the order of :data:`IK_BRANCHES` with the empty
+        slots left out. Joint limits do not filter them: use :func:`within_limits`.
+
+    Raises
+    ------
+    ValueError
+        If ``position`` is not three finite numbers, or ``pitch`` or ``roll`` not finite.
+
+    Notes
+    -----
+    See :func:`ik_batch` for the method and the conventions at the degenerate points.
+
+    Examples
+    --------
+    A target 0.2 m in front of the base at shoulder height, approached horizontally: the back
+    family cannot reach it; of the two forward elbows only the elbow-up one is within limits.
+
+    >>> q = ik([0.2, 0.0, 0.1], np.radians(-90))
+    >>> np.degrees(q).round(6) + 0.0
+    array([[   0.,   60., -120.,  -30.,    0.],
+           [   0.,  -60.,  120., -150.,    0.]])
+    >>> within_limits(q).tolist()
+    [True, False]
+    """
+    p = finite_array(position, "position")
+    if p.shape != (3,):
+        raise ValueError(f"position must have shape (3,), got shape {p.shape}")
+    psi = finite_array(pitch, "pitch")
+    r = finite_array(roll, "roll")
+    if psi.ndim or r.ndim:
+        raise ValueError("pitch and roll must be scalars; use ik_batch for many targets")
+    q, ok = ik_batch(p[None, :], psi, r)
+    return q[0][ok[0]]
+
+
+def ik_pose(T, *, tol=1e-9):
+    """Every joint vector whose :func:`fk` equals the full pose ``T``.
+
+    A five-joint arm cannot take every orientation: its approach axis ``z5`` must lie in the
+    vertical plane through the base axis that holds the gripper point. Each waist family then
+    has its own pitch and roll, read off ``T``.
+
+    Parameters
+    ----------
+    T : array_like, shape (4, 4)
+        Target pose of frame 5 in the base frame (a rigid transform; translation in metres).
+    tol : float
+        Tolerance for the checks on ``T`` (orthonormality, the approach axis in the plane).
+
+    Returns
+    -------
+    ndarray, shape (k, 5)
+        The solutions [rad], ordered as in :func:`ik`.
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is not a finite rigid transform, or its orientation is one the arm cannot
+        take (the message gives the approach axis's component across the arm's plane).
+    """
+    T = finite_array(T, "T")
+    if T.shape != (4, 4):
+        raise ValueError(f"T must have shape (4, 4), got shape {T.shape}")
+    R = T[:3, :3]
+    if not (np.allclose(R.T @ R, np.eye(3), atol=tol) and np.linalg.det(R) > 0
+            and np.allclose(T[3], [0, 0, 0, 1], atol=tol)):
+        raise ValueError("T must be a rigid transform: orthonormal rotation, last row 0 0 0 1")
+    p, a = T[:3, 3], R[:, 2]
+    # the arm's plane: through the gripper point, else through the approach axis, else free
+    if np.hypot(p[0], p[1]) > AXIS_TOL:
+        q1 = np.arctan2(p[1], p[0])
+    elif np.hypot(a[0], a[1]) > tol:
+        q1 = np.arctan2(-a[1], -a[0])
+    else:
+        q1 = 0.0
+    c1, s1 = np.cos(q1), np.sin(q1)
+    across = -s1 * a[0] + c1 * a[1]
+    if abs(across) > tol:
+        raise ValueError(
+            "T has an orientation the 5-joint arm cannot take: its approach axis z5 leaves "
+            f"the vertical plane through the base axis and the gripper point by {across:.3g} "
+            "(the component of z5 across that plane must be 0)"
+        )
+    psi, roll = np.empty(2), np.empty(2)
+    for k, sign in enumerate((1.0, -1.0)):  # forward family, then back (q1 + pi)
+        psi[k] = np.arctan2(-sign * (c1 * a[0] + s1 * a[1]), a[2])
+        R_0_4 = _rotation_0_4(q1 + (0.0 if k == 0 else np.pi), psi[k])
+        R_4_5 = R_0_4.T @ R  # = R_x(-90 deg) R_z(q5)
+        roll[k] = np.arctan2(-R_4_5[2, 0], R_4_5[0, 0])
+    q, ok = _solve(p[None, :], np.array([q1]), psi[None, :], roll[None, :])
+    return q[0][ok[0]]
+
+
+def _rotation_0_4(q1, psi):
+    # R_z(q1) R_x(90 deg) R_z(psi): joints 2-4 are parallel, so only their sum matters
+    c1, s1, cp, sp = np.cos(q1), np.sin(q1), np.cos(psi), np.sin(psi)
+    return np.array([[c1 * cp, -c1 * sp, s1], [s1 * cp, -s1 * sp, -c1], [sp, cp, 0.0]])

@@ -1,0 +1,230 @@
+"""Inverse kinematics of the AL5B: round trips, counts, conventions, the reference library."""
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+from numpy.testing import assert_allclose
+
+from lib import lynxmotion
+from tests.test_lynxmotion import REFERENCE
+
+wrap = lynxmotion.wrap
+joint_vectors = arrays(float, 5, elements=st.floats(-np.pi, np.pi))
+
+
+def joint_distance(a, b):
+    return np.abs(wrap(np.asarray(a) - np.asarray(b))).max(axis=-1)
+
+
+def degenerate(q, tol=1e-6):
+    """Gripper point near the base axis (q1 free) or wrist near the shoulder (q2 free)."""
+    F = lynxmotion.frames(q)
+    on_axis = np.hypot(*F[..., 5, :2, 3].T) < tol
+    folded = np.linalg.norm(F[..., 4, :3, 3] - F[..., 2, :3, 3], axis=-1) < tol
+    return on_axis | folded
+
+
+def assert_solutions_reach(q, position, pitch, roll, tol=1e-9):
+    assert q.ndim == 2 and q.shape[1] == 5
+    assert np.all(np.abs(lynxmotion.position(q) - position) < tol)
+    assert np.all(np.abs(wrap(lynxmotion.pitch(q) - pitch)) < tol)
+    assert np.all(np.abs(wrap(q[:, 4] - roll)) < tol)
+    assert np.all((q > -np.pi) & (q <= np.pi))
+
+
+@settings(max_examples=500)
+@given(joint_vectors)
+def test_round_trip_single(q):
+    assume(not degenerate(q))
+    p, psi = lynxmotion.position(q), lynxmotion.pitch(q)
+    solutions = lynxmotion.ik(p, psi, q[4])
+    assert 1 <= len(solutions) <= 4
+    assert_solutions_reach(solutions, p, psi, q[4])
+    assert joint_distance(solutions, q).min() < 1e-6  # among them (looser near straight arms)
+
+
+def test_round_trip_batch_10000():
+    q = np.random.default_rng(21).uniform(-np.pi, np.pi, (10_000, 5))
+    p, psi = lynxmotion.position(q), lynxmotion.pitch(q)
+    solutions, ok = lynxmotion.ik_batch(p, psi, q[:, 4])
+    assert solutions.shape == (10_000, 4, 5) and ok.shape == (10_000, 4)
+    assert np.isnan(solutions[~ok]).all() and not np.isnan(solutions[ok]).any()
+    reached = lynxmotion.position(np.where(ok[..., None], solutions, 0.0))
+    assert np.abs(reached - p[:, None])[ok].max() < 1e-9
+    pitch_error = wrap(lynxmotion.pitch(np.where(ok[..., None], solutions, 0.0)) - psi[:, None])
+    assert np.abs(pitch_error[ok]).max() < 1e-9
+    distance = np.where(ok, joint_distance(solutions, q[:, None, :]), np.inf).min(axis=1)
+    assert distance.max() < 1e-9
+
+
+def test_batch_equals_single_row_by_row():
+    rng = np.random.default_rng(22)
+    q = rng.uniform(-np.pi, np.pi, (300, 5))
+    p = lynxmotion.position(q) + rng.normal(0, 0.05, (300, 3))  # some out of reach
+    psi = rng.uniform(-np.pi, np.pi, 300)
+    solutions, ok = lynxmotion.ik_batch(p, psi, 0.3)
+    counts = set()
+    for k in range(300):
+        single = lynxmotion.ik(p[k], psi[k], 0.3)
+        assert_allclose(single, solutions[k][ok[k]], rtol=0, atol=0)
+        counts.add(len(single))
+    assert {0, 2, 4} <= counts
+
+
+def test_slots_follow_the_documented_order():
+    q = np.radians([30, 110, -110, -30, 10])  # near the base axis: both families reach it
+    solutions, ok = lynxmotion.ik_batch(lynxmotion.position(q)[None], lynxmotion.pitch(q), q[4])
+    assert ok[0].all()
+    forward, back = solutions[0, :2], solutions[0, 2:]
+    assert_allclose(forward[:, 0], q[0]) and assert_allclose(back[:, 0], wrap(q[0] + np.pi))
+    # elbow up: the elbow is higher than the straight line from shoulder to wrist
+    for pair in (forward, back):
+        F = lynxmotion.frames(pair)
+        shoulder, elbow, wrist = F[:, 2, :3, 3], F[:, 3, :3, 3], F[:, 4, :3, 3]
+        t = np.sum((elbow - shoulder) * (wrist - shoulder), 1) / np.sum((wrist - shoulder) ** 2, 1)
+        line_height = shoulder[:, 2] + t * (wrist[:, 2] - shoulder[:, 2])
+        assert elbow[0, 2] > line_height[0] and elbow[1, 2] < line_height[1]
+    assert lynxmotion.IK_BRANCHES[0] == "forward, elbow up"
+
+
+def test_done_when_example():
+    q = lynxmotion.ik([0.2, 0.0, 0.1], np.radians(-90))
+    assert q.shape == (2, 5)
+    assert (q[:, 0] == 0).all()  # both forward: the back family cannot reach
+    assert lynxmotion.within_limits(q).tolist() == [True, False]
+    # by hand: wrist at (0.1, 0, 0.1), cos q3 = (0.01 - 0.02) / 0.02 = -1/2
+    assert_allclose(np.degrees(q[0]), [0, 60, -120, -30, 0], atol=1e-12)
+
+
+def test_beyond_reach_gives_no_solution():
+    assert lynxmotion.ik([0.5, 0.0, 0.1], 0.0).shape == (0, 5)
+    assert lynxmotion.ik([0.0, 0.0, 0.51], 0.0).shape == (0, 5)
+    q, ok = lynxmotion.ik_batch([[1.0, 1.0, 1.0]], 0.0)
+    assert not ok.any() and np.isnan(q).all()
+
+
+def test_edge_of_reach_gives_one_solution_from_that_family():
+    # arm stretched straight out, horizontal: the forward wrist is exactly a3 + a4 away
+    q = lynxmotion.ik([0.3, 0.0, 0.1], np.radians(-90))
+    assert len(q) == 1
+    assert_allclose(q[0], np.radians([0, 0, 0, -90, 0]), atol=1e-12)
+    # the back family at the edge of its reach (straight elbow); the forward one cannot reach
+    q_back = np.radians([-90, 120, 0, -30, 0])
+    p = lynxmotion.position(q_back)
+    assert_allclose(p[:2], [0.0, 0.2], atol=1e-15)  # in front along +y: forward q1 is +90
+    solutions, ok = lynxmotion.ik_batch(p[None], lynxmotion.pitch(q_back))
+    assert ok[0].tolist() == [False, False, True, False]
+    assert joint_distance(solutions[0, 2], q_back) < 1e-12
+
+
+def test_gripper_point_on_the_base_axis_takes_q1_zero():
+    q = lynxmotion.ik([0.0, 0.0, 0.25], np.radians(-90))
+    assert len(q) == 4
+    assert_allclose(q[:2, 0], 0.0) and assert_allclose(q[2:, 0], np.pi)
+    assert_solutions_reach(q, [0, 0, 0.25], np.radians(-90), 0.0)
+    # any other waist angle reaches the same point: the convention picks one
+    turned = q[0].copy()
+    turned[0] = 1.0
+    assert_allclose(lynxmotion.position(turned), [0, 0, 0.25], atol=1e-15)
+
+
+def test_wrist_point_on_the_base_axis_is_not_special():
+    # the report's m = (p_x - a_x d5) / c1 divides 0 by 0 here; the projection does not
+    wrist = np.array([0.0, 0.0, 0.25])
+    target = wrist + lynxmotion.D5 * np.array([0.0, 1.0, 0.0])  # pitch -90, reaching along +y
+    q = lynxmotion.ik(target, np.radians(-90))
+    assert len(q) == 2
+    assert_solutions_reach(q, target, np.radians(-90), 0.0)
+    assert_allclose(lynxmotion.frames(q)[:, 4, :3, 3], [wrist, wrist], atol=1e-12)
+
+
+def test_wrist_at_the_shoulder_takes_q2_zero():
+    # folded double: possible because a3 = a4; any q2 works, the convention gives 0
+    target = [lynxmotion.D5, 0.0, lynxmotion.D1]  # wrist at the shoulder, gripper horizontal
+    q = lynxmotion.ik(target, np.radians(-90))
+    assert len(q) >= 1
+    assert_allclose(q[0, 1], 0.0, atol=1e-12) and assert_allclose(abs(q[0, 2]), np.pi)
+    assert_solutions_reach(q, target, np.radians(-90), 0.0)
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (([0.1, 0.2], 0.0), r"position must have shape \(3,\)"),
+        (([0.1, np.nan, 0.2], 0.0), "position must be finite"),
+        (([0.1, 0.0, 0.2], np.inf), "pitch must be finite"),
+        (([0.1, 0.0, 0.2], 0.0, np.nan), "roll must be finite"),
+        (([0.1, 0.0, 0.2], [0.0, 1.0]), "pitch and roll must be scalars"),
+        (("here", 0.0), "position must be an array of numbers"),
+    ],
+)
+def test_ik_rejects_bad_input(args, message):
+    with pytest.raises(ValueError, match=message):
+        lynxmotion.ik(*args)
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        ((np.zeros(3), 0.0), r"positions must have shape \(N, 3\)"),
+        ((np.zeros((2, 2)), 0.0), r"positions must have shape \(\.\.\., 3\)"),
+        ((np.zeros((2, 3)), np.zeros(3)), r"pitch must be a scalar or have shape \(2,\)"),
+        ((np.zeros((2, 3)), 0.0, np.zeros((2, 1))), "roll must be a scalar"),
+        ((np.full((2, 3), np.nan), 0.0), "positions must be finite"),
+    ],
+)
+def test_ik_batch_rejects_bad_input(args, message):
+    with pytest.raises(ValueError, match=message):
+        lynxmotion.ik_batch(*args)
+
+
+@settings(max_examples=300)
+@given(joint_vectors)
+def test_ik_pose_round_trip(q):
+    assume(not degenerate(q))
+    T = lynxmotion.fk(q)
+    solutions = lynxmotion.ik_pose(T)
+    assert 1 <= len(solutions) <= 4
+    assert_allclose(lynxmotion.fk(solutions), np.broadcast_to(T, (len(solutions), 4, 4)),
+                    atol=1e-9)
+    assert joint_distance(solutions, q).min() < 1e-6
+
+
+def test_ik_pose_back_family_has_mirrored_pitch():
+    q = np.radians([20, 70, -80, -40, 30])
+    solutions = lynxmotion.ik_pose(lynxmotion.fk(q))
+    back = solutions[np.isclose(solutions[:, 0], wrap(q[0] + np.pi))]
+    assert len(back) >= 1
+    assert_allclose(wrap(lynxmotion.pitch(back)), -lynxmotion.pitch(q))
+
+
+def test_ik_pose_rejects_unreachable_orientation():
+    T = lynxmotion.fk(np.radians([30, 60, -60, -45, 0]))
+    twist = np.array([[1, 0, 0], [0, np.cos(0.3), -np.sin(0.3)], [0, np.sin(0.3), np.cos(0.3)]])
+    T_bad = T.copy()
+    T_bad[:3, :3] = T[:3, :3] @ twist  # tilt the approach axis sideways
+    with pytest.raises(ValueError, match="orientation the 5-joint arm cannot take"):
+        lynxmotion.ik_pose(T_bad)
+    not_rigid = T.copy()
+    not_rigid[0, 0] = 2.0
+    with pytest.raises(ValueError, match="rigid transform"):
+        lynxmotion.ik_pose(not_rigid)
+    with pytest.raises(ValueError, match=r"T must have shape \(4, 4\)"):
+        lynxmotion.ik_pose(np.eye(3))
+
+
+def test_numerical_ik_of_the_toolbox_finds_one_of_ours():
+    rng = np.random.default_rng(23)
+    found = 0
+    for _ in range(40):
+        q = rng.uniform(-np.pi, np.pi, 5)
+        T = lynxmotion.fk(q)
+        solution = REFERENCE.ik_LM(T, q0=rng.uniform(-np.pi, np.pi, 5), joint_limits=False,
+                                   tol=1e-20, ilimit=200)
+        if not solution.success:
+            continue
+        found += 1
+        assert joint_distance(lynxmotion.ik_pose(T), solution.q).min() < 1e-6
+    assert found >= 30
