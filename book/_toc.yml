@@ -5,6 +5,7 @@ parts:
     numbered: true
     chapters:
       - file: chapters/01_forward_kinematics
+      - file: chapters/02_inverse_kinematics
   - caption: Appendix
     chapters:
       - file: appendix/errata

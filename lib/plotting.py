@@ -112,14 +112,31 @@ def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), **view):
     return fig, ax, artists
 
 
-def configurations_figure(qs, labels, *, figsize=(6.0, 5.0), **view):
-    """Several arm configurations ``qs`` (k, 5) [rad] overlaid, their tool points labelled."""
+def configurations_figure(qs, labels, *, faded=None, label_at="tool", figsize=(6.0, 5.0),
+                          title=None, **view):
+    """Several arm configurations ``qs`` (k, 5) [rad] overlaid and labelled.
+
+    ``faded`` (k,) bool draws the marked ones dashed and pale (say, outside the joint limits);
+    ``label_at`` is ``"tool"`` or ``"elbow"``, where each label is written, or ``"legend"``.
+    """
+    qs = np.asarray(qs, dtype=float).reshape(-1, lynxmotion.N_JOINTS)
+    faded = np.zeros(len(qs), dtype=bool) if faded is None else np.asarray(faded, dtype=bool)
     fig = plt.figure(figsize=figsize)
     ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
-    colours = plt.cm.viridis(np.linspace(0.0, 0.85, len(qs)))
-    for q, label, colour in zip(qs, labels, colours, strict=True):
-        draw_arm(ax, q, show_frames=False, colour=colour)
-        ax.text(*lynxmotion.position(q) + [0.0, 0.0, 0.015], label, fontsize=8, color=colour)
+    colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(len(qs), 1)))
+    for q, label, colour, pale in zip(qs, labels, colours, faded, strict=True):
+        artists = draw_arm(ax, q, show_frames=False, colour=colour, alpha=0.35 if pale else 1.0)
+        if pale:
+            artists["links"].set_linestyle("--")
+        if label_at == "legend":
+            artists["links"].set_label(label)
+            continue
+        where = lynxmotion.frames(q)[3 if label_at == "elbow" else 5, :3, 3]
+        ax.text(*where + [0.0, 0.0, 0.015], label, fontsize=8, color=colour)
+    if label_at == "legend" and len(qs):
+        ax.legend(loc="upper left", fontsize=8)
+    if title:
+        ax.set_title(title, fontsize=10)
     return fig, ax
 
 
@@ -223,3 +240,38 @@ def animate_workspace_sweep(points, q, *, interval=250, figsize=(4.6, 4.4), dpi=
 
     fig.tight_layout()
     return FuncAnimation(fig, step, frames=len(q1_values), interval=interval, blit=False)
+
+
+COUNT_COLOURS = ("0.92", "#fdd49e", "#fc8d59", "#d7301f", "#7f0000")
+
+
+def count_map(ax, counts, extent, *, title="", xlabel="x [m]", ylabel="z [m]"):
+    """Draw a map of solution counts (integers 0..4) over a rectangle ``extent``.
+
+    ``counts`` is (rows, columns) with rows along the vertical axis; returns the image.
+    """
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+
+    cmap = ListedColormap(COUNT_COLOURS)
+    norm = BoundaryNorm(np.arange(-0.5, 5.0), cmap.N)
+    image = ax.imshow(counts, origin="lower", extent=extent, cmap=cmap, norm=norm,
+                      interpolation="nearest", aspect="equal")
+    ax.plot([0, 0], [0, lynxmotion.D1], color=ARM_COLOUR, lw=3)  # the base column
+    ax.set(title=title, xlabel=xlabel, ylabel=ylabel)
+    return image
+
+
+def count_maps_figure(maps, *, figsize=None):
+    """Several :func:`count_map` panels side by side, with one colour key.
+
+    ``maps`` is a list of dicts with keys ``counts``, ``extent``, ``title`` and optionally
+    ``xlabel``.
+    """
+    n = len(maps)
+    fig, axes = plt.subplots(1, n, figsize=figsize or (4.6 * n + 1.0, 4.6), layout="constrained")
+    axes = np.atleast_1d(axes)
+    for ax, m in zip(axes, maps, strict=True):
+        image = count_map(ax, m["counts"], m["extent"], title=m["title"],
+                          xlabel=m.get("xlabel", "x [m]"))
+    fig.colorbar(image, ax=list(axes), ticks=range(5), label="number of solutions", shrink=0.85)
+    return fig

@@ -48,3 +48,42 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
 
     out = w.interactive_output(show, sliders)
     return w.HBox([w.VBox(list(sliders.values())), out])
+
+
+def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
+    """Sliders for a target point (x, y, z) [m] and pitch [deg] that draw every IK solution.
+
+    Solutions within the joint limits are drawn solid, the others dashed and pale; with no
+    solution the panel says the target is out of reach. Returns the ``ipywidgets.HBox``.
+    """
+    def slider(value, lo, hi, name):
+        return w.FloatSlider(value=value, min=lo, max=hi, step=0.005, readout_format=".3f",
+                             description=name, continuous_update=False,
+                             style={"description_width": "70px"}, layout=w.Layout(width="360px"))
+
+    sliders = {
+        "x": slider(target[0], -0.3, 0.3, "x [m]"),
+        "y": slider(target[1], -0.3, 0.3, "y [m]"),
+        "z": slider(target[2], -0.1, 0.4, "z [m]"),
+        "pitch": w.IntSlider(value=pitch_deg, min=-180, max=180, step=5, description="pitch [deg]",
+                             continuous_update=False, style={"description_width": "70px"},
+                             layout=w.Layout(width="360px")),
+    }
+
+    def show(x, y, z, pitch):
+        q_slots, ok = lynxmotion.ik_batch([[x, y, z]], np.radians(pitch))
+        q = q_slots[0][ok[0]]
+        inside = lynxmotion.within_limits(q)
+        labels = [lynxmotion.IK_BRANCHES[k] for k in np.flatnonzero(ok[0])]
+        if len(q):
+            title = f"{len(q)} solution(s), {inside.sum()} within the joint limits"
+        else:
+            title = "out of reach: no solution"
+        fig, ax = plotting.configurations_figure(q, labels, faded=~inside, label_at="legend",
+                                                 figsize=(5.0, 4.6), title=title)
+        ax.scatter([x], [y], [z], color="tab:red", marker="x", s=60)
+        plt.show()
+
+    out = w.interactive_output(show, sliders)
+    return w.HBox([w.VBox(list(sliders.values())), out])
+

@@ -39,3 +39,22 @@ def test_arm_panel_rejects_start_outside_the_limits():
     assert [(s.min, s.max) for s in sliders] == [(-90, 90), (0, 180), (-135, 45), (-180, 0),
                                                  (-90, 90)]
     plt.close("all")
+
+
+def test_ik_panel_builds_with_snapped_sliders():
+    panel = widgets.ik_panel(target=(0.1, 0.0, 0.35), pitch_deg=10)
+    x, y, z, pitch = panel.children[0].children
+    assert (x.value, y.value, z.value, pitch.value) == (0.1, 0.0, 0.35, 10)
+    for s in (x, y, z):  # limits are multiples of the step, so nothing snaps
+        assert abs(round(s.min / s.step) * s.step - s.min) < 1e-12
+        assert abs(round(s.max / s.step) * s.step - s.max) < 1e-12
+    plt.close("all")
+
+
+def test_count_map_colours_each_count():
+    counts = np.array([[0, 1], [2, 4]])
+    fig = plotting.count_maps_figure([{"counts": counts, "extent": (0, 1, 0, 1), "title": "t"}])
+    image = fig.axes[0].images[0]
+    colours = image.to_rgba(image.get_array())
+    assert len({tuple(c) for c in colours.reshape(-1, 4)}) == 4  # four counts, four colours
+    plt.close(fig)
