@@ -183,7 +183,8 @@ def workspace(samples=18):
 #: Slots of the batched inverse kinematics, in order (see :func:`ik_batch`).
 IK_BRANCHES = ("forward, elbow up", "forward, elbow down", "back, elbow up", "back, elbow down")
 
-#: ``|cos q3|`` within this of 1 counts as the edge of reach: the two elbows coincide there.
+#: A wrist point within this distance [m] of the edge of a family's reach (``a3 + a4`` or
+#: ``|a3 - a4|`` from the shoulder) counts as on it: the two elbows coincide there.
 EDGE_TOL = 1e-12
 #: A gripper point closer than this to the base axis [m] counts as on it (q1 is then free);
 #: likewise a wrist point this close to the shoulder (q2 is then free).
@@ -218,11 +219,16 @@ def _solve(p, q1_forward, psi, roll):
     u = w + D5 * np.sin(psi)
     v = p[:, 2:3] - D1 - D5 * np.cos(psi)
     # planar two-link problem: u = a3 c2 + a4 c23, v = a3 s2 + a4 s23
-    c3 = (u**2 + v**2 - A3**2 - A4**2) / (2 * A3 * A4)
-    reachable = np.abs(c3) <= 1 + EDGE_TOL
-    edge = reachable & (np.abs(c3) >= 1 - EDGE_TOL)
-    c3 = np.clip(c3, -1.0, 1.0)
-    s3_abs = np.sqrt(1.0 - c3**2)
+    r = np.hypot(u, v)  # shoulder to wrist
+    longest, shortest = A3 + A4, abs(A3 - A4)
+    reachable = (r <= longest + EDGE_TOL) & (r >= shortest - EDGE_TOL)
+    edge = reachable & ((r >= longest - EDGE_TOL) | (r <= shortest + EDGE_TOL))
+    c3 = np.clip((r**2 - A3**2 - A4**2) / (2 * A3 * A4), -1.0, 1.0)
+    # sin q3 from the factored law of cosines, which keeps its precision where the arm is
+    # nearly straight or nearly folded (1 - c3^2 would cancel there)
+    s3_squared = (np.clip(longest - r, 0, None) * (longest + r)
+                  * np.clip(r - shortest, 0, None) * (r + shortest))
+    s3_abs = np.sqrt(s3_squared) / (2 * A3 * A4)
     s3_abs[edge] = 0.0
     # "elbow up": the elbow above the straight line from shoulder to wrist, i.e. s3 * u < 0
     # (when the wrist is straight above or below the shoulder, u = 0, up means s3 <= 0)
@@ -230,7 +236,8 @@ def _solve(p, q1_forward, psi, roll):
     s3 = np.stack([side * s3_abs, -side * s3_abs], axis=2)  # (N, 2 families, 2 elbows)
     q3 = np.arctan2(s3, c3[..., None])
     toward_wrist = np.where(np.hypot(u, v) > AXIS_TOL, np.arctan2(v, u), 0.0)
-    q2 = toward_wrist[..., None] - np.arctan2(A4 * s3, A3 + A4 * c3[..., None])
+    along = (r**2 + A3**2 - A4**2) / (2 * A3)  # = a3 + a4 c3, without its cancellation
+    q2 = toward_wrist[..., None] - np.arctan2(A4 * s3, along[..., None])
     q4 = psi[..., None] - q2 - q3
     q = np.stack(
         [

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from numpy.testing import assert_allclose
@@ -19,11 +19,18 @@ def joint_distance(a, b):
 
 
 def degenerate(q, tol=1e-6):
-    """Gripper point near the base axis (q1 free) or wrist near the shoulder (q2 free)."""
+    """Postures whose joint angles the gripper point pins down poorly or not at all.
+
+    Gripper point near the base axis (q1 free), wrist near the shoulder (q2 free), or elbow
+    nearly straight or folded: there the two elbows nearly coincide, the position moves only
+    to second order in q3, and IK recovers q3 only to about the square root of the tolerance.
+    The position round trip is checked for these too; the joint-space one is not.
+    """
     F = lynxmotion.frames(q)
     on_axis = np.hypot(*F[..., 5, :2, 3].T) < tol
     folded = np.linalg.norm(F[..., 4, :3, 3] - F[..., 2, :3, 3], axis=-1) < tol
-    return on_axis | folded
+    straight_or_folded = np.abs(np.sin(np.asarray(q)[..., 2])) < 1e-4
+    return on_axis | folded | straight_or_folded
 
 
 def assert_solutions_reach(q, position, pitch, roll, tol=1e-9):
@@ -37,12 +44,12 @@ def assert_solutions_reach(q, position, pitch, roll, tol=1e-9):
 @settings(max_examples=500)
 @given(joint_vectors)
 def test_round_trip_single(q):
-    assume(not degenerate(q))
     p, psi = lynxmotion.position(q), lynxmotion.pitch(q)
     solutions = lynxmotion.ik(p, psi, q[4])
     assert 1 <= len(solutions) <= 4
     assert_solutions_reach(solutions, p, psi, q[4])
-    assert joint_distance(solutions, q).min() < 1e-6  # among them (looser near straight arms)
+    if not degenerate(q):
+        assert joint_distance(solutions, q).min() < 1e-9
 
 
 def test_round_trip_batch_10000():
@@ -57,6 +64,23 @@ def test_round_trip_batch_10000():
     assert np.abs(pitch_error[ok]).max() < 1e-9
     distance = np.where(ok, joint_distance(solutions, q[:, None, :]), np.inf).min(axis=1)
     assert distance.max() < 1e-9
+
+
+@pytest.mark.parametrize(
+    "q",
+    [
+        [0.0, 0.0, 0.0, 1.5703125, 0.0],  # found by hypothesis: back family's wrist 1e-8 m
+        [0.3, 1.0, np.pi - 1e-9, -0.5, 0.0],  # from the shoulder, arm all but folded
+        [0.3, 1.0, np.pi - 1e-6, -0.5, 0.0],
+        [0.3, 1.0, 1e-9, -0.5, 0.0],  # all but straight
+        [0.3, 1.0, 1e-6, -0.5, 0.0],
+    ],
+)
+def test_nearly_folded_or_straight_arms_keep_their_precision(q):
+    q = np.array(q)
+    p, psi = lynxmotion.position(q), lynxmotion.pitch(q)
+    solutions = lynxmotion.ik(p, psi, q[4])
+    assert_solutions_reach(solutions, p, psi, q[4], tol=1e-12)
 
 
 def test_batch_equals_single_row_by_row():
@@ -183,13 +207,13 @@ def test_ik_batch_rejects_bad_input(args, message):
 @settings(max_examples=300)
 @given(joint_vectors)
 def test_ik_pose_round_trip(q):
-    assume(not degenerate(q))
     T = lynxmotion.fk(q)
     solutions = lynxmotion.ik_pose(T)
     assert 1 <= len(solutions) <= 4
     assert_allclose(lynxmotion.fk(solutions), np.broadcast_to(T, (len(solutions), 4, 4)),
                     atol=1e-9)
-    assert joint_distance(solutions, q).min() < 1e-6
+    if not degenerate(q):
+        assert joint_distance(solutions, q).min() < 1e-9
 
 
 def test_ik_pose_back_family_has_mirrored_pitch():
