@@ -1,4 +1,6 @@
 # Two commands on a fresh machine: `make test` and `make book`.
+# `make book` rebuilds every page (--all): Sphinx would otherwise skip a notebook whose file
+# did not change, and keep outputs that a change in lib has made stale.
 # Every target creates .venv and installs the pinned requirements when they are missing or stale.
 
 PYTHON ?= python3
@@ -7,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 NOTEBOOKS := $(wildcard book/chapters/*.ipynb)
 
-.PHONY: all book test lab clean venv
+.PHONY: all book test test-browser lab clean venv
 
 all: test book
 
@@ -29,8 +31,18 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 book: $(STAMP)
-	$(BIN)/jupyter-book build book -W -n --keep-going
+	$(BIN)/jupyter-book build book --all -W -n --keep-going
 	@echo "The book: $(CURDIR)/book/_build/html/index.html"
+
+# Every page of the built book in headless Chromium with the network cut off: math typeset,
+# images loaded, animations stepping, widgets drawn, no script errors. Screenshots and a
+# report land in book/_build/screenshots. Installs Debian's chromium when it is missing.
+test-browser: $(STAMP)
+	@test -f book/_build/html/index.html || { echo "no built book: run make book first"; exit 1; }
+	@command -v chromium >/dev/null || { \
+		echo "installing Debian's chromium (needs root)"; \
+		apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+	$(BIN)/python tests/browser.py book/_build/html
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab book/chapters

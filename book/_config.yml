@@ -32,10 +32,32 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  recursive_update: true
+  local_extensions:
+    offline_assets: _ext
   extra_extensions:
     - sphinx-mathjax-offline
   config:
+    # jupyter-book's own list without sphinx_thebe, which loads its scripts from the network
+    # on every page; live code belongs in JupyterLab (make lab), not in the page
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_external_toc
+      - sphinx_comments
+      - sphinx.ext.intersphinx
+      - sphinx_design
+      - sphinx_book_theme
+      - sphinx-mathjax-offline
+      - sphinxcontrib.bibtex
+      - sphinx_jupyterbook_latex
+      - sphinx_multitoc_numbering
+      - offline_assets
     nb_render_markdown_format: myst
+    html_context:
+      default_mode: light  # an empty mode makes the theme log an error on a first visit
     numfig: true
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year

@@ -5,6 +5,8 @@ them in place; they never call ``plt.figure`` or ``plt.show``. The ``*_figure`` 
 whole figure and return it.
 """
 
+import re
+
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.animation import FuncAnimation
@@ -140,7 +142,7 @@ def configurations_figure(qs, labels, *, faded=None, label_at="tool", figsize=(6
     return fig, ax
 
 
-def animate_arm(q_path, *, show_frames=False, trail=True, interval=80, figsize=(4.2, 4.0),
+def animate_arm(q_path, *, show_frames=False, trail=True, interval=80, figsize=(5.4, 5.0),
                 dpi=72, title=None, **view):
     """Animate the arm along joint vectors ``q_path`` (frames, 5) [rad].
 
@@ -176,6 +178,8 @@ def animation_html(anim):
 
     with plt.rc_context({"animation.frame_format": "jpeg"}):
         html = anim.to_jshtml()
+    # the player links Font Awesome from a CDN; the book's theme already ships the icons
+    html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
     plt.close(anim._fig)
     return HTML(html)
 
@@ -214,7 +218,7 @@ def workspace_figure(points, q, *, figsize=(14.0, 4.6), s=0.3):
     return fig
 
 
-def animate_workspace_sweep(points, q, *, interval=250, figsize=(4.6, 4.4), dpi=72, thin=3):
+def animate_workspace_sweep(points, q, *, interval=250, figsize=(5.4, 5.0), dpi=72, thin=3):
     """Animate the workspace filling in as q1 sweeps its range: one frame per sampled q1.
 
     The section at the current q1 is drawn in full (red); of the sections already swept, every

@@ -11,6 +11,10 @@ import numpy as np
 
 from lib import lynxmotion, plotting
 
+# room for the description on the left and the value read out on the right
+SLIDER_STYLE = {"description_width": "90px"}
+SLIDER_LAYOUT = {"width": "440px"}
+
 
 def joint_sliders(q0_deg=(0, 90, -90, -45, 0), step=1):
     """One integer slider per joint, in degrees, over :data:`lib.lynxmotion.LIMITS`."""
@@ -25,7 +29,7 @@ def joint_sliders(q0_deg=(0, 90, -90, -45, 0), step=1):
         sliders[f"q{i + 1}"] = w.IntSlider(
             value=int(round(value)), min=int(lo), max=int(hi), step=step,
             description=f"q{i + 1} [deg]", continuous_update=False,
-            style={"description_width": "70px"}, layout=w.Layout(width="360px"),
+            style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT),
         )
     return sliders
 
@@ -33,7 +37,7 @@ def joint_sliders(q0_deg=(0, 90, -90, -45, 0), step=1):
 def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
     """Joint sliders q1..q5 that redraw the AL5B with its frames and print the tool pose.
 
-    Returns the ``ipywidgets.HBox`` to display.
+    Returns the ``ipywidgets.VBox`` to display: the sliders above the drawing.
     """
     sliders = joint_sliders(q0_deg)
 
@@ -47,27 +51,27 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
         plt.show()
 
     out = w.interactive_output(show, sliders)
-    return w.HBox([w.VBox(list(sliders.values())), out])
+    return w.VBox([w.VBox(list(sliders.values())), out])
 
 
 def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
     """Sliders for a target point (x, y, z) [m] and pitch [deg] that draw every IK solution.
 
     Solutions within the joint limits are drawn solid, the others dashed and pale; with no
-    solution the panel says the target is out of reach. Returns the ``ipywidgets.HBox``.
+    solution the panel says the target is out of reach. Returns the ``ipywidgets.VBox``.
     """
     def slider(value, lo, hi, name):
         return w.FloatSlider(value=value, min=lo, max=hi, step=0.005, readout_format=".3f",
                              description=name, continuous_update=False,
-                             style={"description_width": "70px"}, layout=w.Layout(width="360px"))
+                             style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT))
 
     sliders = {
         "x": slider(target[0], -0.3, 0.3, "x [m]"),
         "y": slider(target[1], -0.3, 0.3, "y [m]"),
         "z": slider(target[2], -0.1, 0.4, "z [m]"),
         "pitch": w.IntSlider(value=pitch_deg, min=-180, max=180, step=5, description="pitch [deg]",
-                             continuous_update=False, style={"description_width": "70px"},
-                             layout=w.Layout(width="360px")),
+                             continuous_update=False, style=SLIDER_STYLE,
+                             layout=w.Layout(**SLIDER_LAYOUT)),
     }
 
     def show(x, y, z, pitch):
@@ -85,5 +89,5 @@ def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
         plt.show()
 
     out = w.interactive_output(show, sliders)
-    return w.HBox([w.VBox(list(sliders.values())), out])
+    return w.VBox([w.VBox(list(sliders.values())), out])
 
