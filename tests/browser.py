@@ -96,6 +96,8 @@ def check(browser, path, build, shots):
         except PlaywrightTimeout:
             errors.append(f"widgets still not rendered after {SETTLE_MS / 1000:.0f} s")
         widgets = page.evaluate(WIDGETS)
+    widget_code = page.evaluate(
+        "() => [...document.scripts].filter(s => s.src.includes('jsdeps/')).length")
     broken_images = page.evaluate(IMAGES)
     animations = page.evaluate(ANIMATIONS)
     name = str(path.relative_to(build)).replace("/", "_").removesuffix(".html")
@@ -118,6 +120,8 @@ def check(browser, path, build, shots):
         problems.append(f"animations without working controls: {bad_animations}")
     if widgets["rendered"] < widgets["views"] or widgets["figures"] < widgets["views"]:
         problems.append(f"widgets not rendered: {widgets}")
+    if widget_code and not widgets["views"]:
+        problems.append(f"loads {widget_code} widget scripts but shows no widget")
     report = {"page": name, "math": math.get("math", 0), "images_ok": not broken_images,
               "animations": len(animations), "widgets": widgets["views"],
               "widget_figures": widgets["figures"], "problems": problems}
