@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-MATH_MODULES = ["lib.dh", "lib.lynxmotion"]
+MATH_MODULES = ["lib.dh", "lib.lynxmotion", "lib.trajectory"]
 
 
 @pytest.mark.parametrize("module", MATH_MODULES)

@@ -1,0 +1,216 @@
+"""Trajectories in joint or path space: quintic segments, via-point sequences, blend profiles.
+
+Pure numpy. Times in seconds; positions in whatever unit the caller uses (radians for joints,
+metres for a path length). Every function returns position, velocity and acceleration
+together, in a :class:`Trajectory`.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lib._checks import finite_array
+
+#: The report's free motion: M = 60 samples per segment, 0.01 s apart (section 1.3.2).
+SAMPLES_PER_SEGMENT = 60
+SAMPLE_TIME = 0.01
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Sampled motion: times ``t`` (M,) and ``q``, ``qd``, ``qdd`` of shape (M, n)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+
+
+def _duration(value, name):
+    value = float(finite_array(value, name))
+    if value <= 0:
+        raise ValueError(f"{name} must be positive, got {value}")
+    return value
+
+
+def quintic(q0, q1, duration, t, qd0=0.0, qd1=0.0, qdd0=0.0, qdd1=0.0):
+    """A quintic polynomial from ``(q0, qd0, qdd0)`` at 0 to ``(q1, qd1, qdd1)`` at ``duration``.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (n,) or scalar
+        Start and end positions.
+    duration : float
+        Length of the segment [s], positive.
+    t : array_like, shape (M,)
+        Sample times [s], within ``[0, duration]``.
+    qd0, qd1, qdd0, qdd1 : array_like, broadcastable to q0
+        Boundary velocities and accelerations.
+
+    Returns
+    -------
+    Trajectory
+        With ``q``, ``qd``, ``qdd`` of shape (M, n).
+
+    Raises
+    ------
+    ValueError
+        For a non-positive duration, times outside the segment, or non-finite input.
+
+    Examples
+    --------
+    >>> seg = quintic(0.0, 1.0, 2.0, [0.0, 1.0, 2.0])
+    >>> seg.q[:, 0].tolist(), seg.qd[:, 0].tolist()
+    ([0.0, 0.5, 1.0], [0.0, 0.9375, 0.0])
+    """
+    T = _duration(duration, "duration")
+    t = finite_array(t, "t")
+    if t.ndim != 1 or np.any(t < -1e-12) or np.any(t > T + 1e-12):
+        raise ValueError(f"t must be a 1-D array of times within [0, {T}]")
+    names = ("q0", "q1", "qd0", "qd1", "qdd0", "qdd1")
+    values = [np.atleast_1d(finite_array(v, n)) for v, n in
+              zip((q0, q1, qd0, qd1, qdd0, qdd1), names, strict=True)]
+    q0, q1, v0, v1, a0, a1 = np.broadcast_arrays(*values)
+    # coefficients of q(t) = c0 + c1 t + ... + c5 t^5 from the six boundary conditions
+    h = q1 - q0
+    c0, c1, c2 = q0, v0, a0 / 2
+    c3 = (20 * h - (8 * v1 + 12 * v0) * T - (3 * a0 - a1) * T**2) / (2 * T**3)
+    c4 = (-30 * h + (14 * v1 + 16 * v0) * T + (3 * a0 - 2 * a1) * T**2) / (2 * T**4)
+    c5 = (12 * h - 6 * (v1 + v0) * T - (a0 - a1) * T**2) / (2 * T**5)
+    tt = t[:, None]
+    q = c0 + tt * (c1 + tt * (c2 + tt * (c3 + tt * (c4 + tt * c5))))
+    qd = c1 + tt * (2 * c2 + tt * (3 * c3 + tt * (4 * c4 + tt * 5 * c5)))
+    qdd = 2 * c2 + tt * (6 * c3 + tt * (12 * c4 + tt * 20 * c5))
+    return Trajectory(t=t, q=q, qd=qd, qdd=qdd)
+
+
+def via_velocities(points, duration):
+    """Velocities at the via points for a motion that does not stop at interior ones.
+
+    The rule (Craig, ch. 7): at an interior via point, the mean of the slopes of the two
+    segments that meet there if they have the same sign, else 0 (the joint turns round
+    there, so it pauses); 0 at the first and last point. Per joint.
+
+    Parameters
+    ----------
+    points : ndarray, shape (K, n)
+    duration : float
+        Length of every segment [s].
+
+    Returns
+    -------
+    ndarray, shape (K, n)
+    """
+    slopes = np.diff(points, axis=0) / duration
+    v = np.zeros_like(points)
+    before, after = slopes[:-1], slopes[1:]
+    v[1:-1] = np.where(np.sign(before) == np.sign(after), (before + after) / 2, 0.0)
+    return v
+
+
+def via_points(points, *, mode="rest", samples=SAMPLES_PER_SEGMENT, dt=SAMPLE_TIME):
+    """A joint trajectory through via points, one quintic segment between each pair.
+
+    Parameters
+    ----------
+    points : array_like, shape (K, n)
+        The via points, K >= 2.
+    mode : {"rest", "through"}
+        ``"rest"`` stops at every via point (zero velocity and acceleration there);
+        ``"through"`` passes interior via points without stopping, with velocities from
+        :func:`via_velocities` and zero acceleration, so velocity and acceleration are
+        continuous across every via point.
+    samples : int
+        Samples per segment (the report's M = 60).
+    dt : float
+        Time between samples [s] (the report's 0.01 s).
+
+    Returns
+    -------
+    Trajectory
+        ``(K - 1) * samples + 1`` samples; the via points sit at ``t = k * samples * dt``.
+
+    Raises
+    ------
+    ValueError
+        For fewer than two points, an unknown mode, or a non-positive ``samples`` or ``dt``.
+    """
+    points = finite_array(points, "points")
+    if points.ndim != 2 or points.shape[0] < 2:
+        raise ValueError(f"points must have shape (K, n) with K >= 2, got {points.shape}")
+    if mode not in ("rest", "through"):
+        raise ValueError(f"mode must be 'rest' or 'through', got {mode!r}")
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
+        raise ValueError(f"samples must be a positive integer, got {samples!r}")
+    dt = _duration(dt, "dt")
+    T = samples * dt
+    v = via_velocities(points, T) if mode == "through" else np.zeros_like(points)
+    local = np.arange(samples + 1) * dt
+    parts = []
+    for k in range(points.shape[0] - 1):  # a few segments; each one is vectorised
+        seg = quintic(points[k], points[k + 1], T, local, qd0=v[k], qd1=v[k + 1])
+        keep = slice(None) if k == points.shape[0] - 2 else slice(0, -1)
+        parts.append((seg.t[keep] + k * T, seg.q[keep], seg.qd[keep], seg.qdd[keep]))
+    t, q, qd, qdd = (np.concatenate(x) for x in zip(*parts, strict=True))
+    return Trajectory(t=t, q=q, qd=qd, qdd=qdd)
+
+
+def blend_profile(distance, u, r, t=None, *, dt=SAMPLE_TIME):
+    """Path length s(t) that accelerates, cruises at speed ``u`` and decelerates.
+
+    The report's linear segments (section 1.3.2; its eq. 1.22 is garbled and is derived anew
+    here). Constant acceleration ``a = u / t1`` for ``0 <= t < t1``, cruise at ``u`` until
+    ``t2``, constant deceleration until ``T = t1 + t2``, with ``t1 = t2 / r``. The area under
+    the speed is ``u * t2``, so ``t2 = distance / u``::
+
+        s(t) = a t^2 / 2                        0  <= t < t1
+             = a t1^2 / 2 + u (t - t1)          t1 <= t < t2
+             = distance - a (T - t)^2 / 2       t2 <= t <= T
+
+    Parameters
+    ----------
+    distance : float
+        Length to cover, positive.
+    u : float
+        Cruise speed, positive.
+    r : float
+        ``t2 / t1``; at least 1, so that the blends take at most half the motion.
+    t : array_like, optional
+        Sample times; by default ``0, dt, 2 dt, ...`` up to and including ``T``.
+    dt : float
+        Time step of the default samples [s].
+
+    Returns
+    -------
+    Trajectory
+        ``q``, ``qd``, ``qdd`` of shape (M, 1): s, its speed and its acceleration.
+
+    Raises
+    ------
+    ValueError
+        If ``distance`` or ``u`` is not positive, or ``r < 1`` (the blends would be longer
+        than half the motion and the speed would never reach ``u``).
+    """
+    D = _duration(distance, "distance")
+    u = _duration(u, "u")
+    r = float(finite_array(r, "r"))
+    if r < 1:
+        raise ValueError(
+            f"r = t2 / t1 must be at least 1, got {r}: with r < 1 the blends would take more "
+            "than half the motion and the cruise speed u would never be reached"
+        )
+    t2 = D / u
+    t1 = t2 / r
+    T = t1 + t2
+    a = u / t1
+    if t is None:
+        t = np.append(np.arange(0.0, T, _duration(dt, "dt")), T)
+    t = finite_array(t, "t")
+    if t.ndim != 1 or np.any(t < -1e-12) or np.any(t > T + 1e-12):
+        raise ValueError(f"t must be a 1-D array of times within [0, {T}]")
+    speeding, cruising = t < t1, t < t2
+    s = np.where(speeding, a * t**2 / 2,
+                 np.where(cruising, a * t1**2 / 2 + u * (t - t1), D - a * (T - t) ** 2 / 2))
+    sd = np.where(speeding, a * t, np.where(cruising, u, a * (T - t)))
+    sdd = np.where(speeding, a, np.where(cruising, 0.0, -a))
+    return Trajectory(t=t, q=s[:, None], qd=sd[:, None], qdd=sdd[:, None])
