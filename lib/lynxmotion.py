@@ -5,9 +5,11 @@ The model is the report's Table 1.1 with its typo mended (link 5 has offset ``d5
 batched over leading dimensions, so ``q`` of shape ``(..., 5)`` gives ``(..., 4, 4)``.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from lib import dh
+from lib import dh, trajectory
 from lib._checks import finite_array
 
 #: Link lengths and offsets [m] (report: "all link lengths are 0.1 m").
@@ -431,3 +433,106 @@ def _rotation_0_4(q1, psi):
     # R_z(q1) R_x(90 deg) R_z(psi): joints 2-4 are parallel, so only their sum matters
     c1, s1, cp, sp = np.cos(q1), np.sin(q1), np.cos(psi), np.sin(psi)
     return np.array([[c1 * cp, -c1 * sp, s1], [s1 * cp, -s1 * sp, -c1], [sp, cp, 0.0]])
+
+
+# --------------------------------------------------------------------------------------------
+# Straight lines in space
+# --------------------------------------------------------------------------------------------
+
+#: The largest joint change between two samples of a straight line [rad] before it counts as
+#: a flip (a jump to another branch, or a pass close to a singular posture).
+MAX_JOINT_STEP = 0.1
+
+
+@dataclass(frozen=True)
+class LineTrajectory:
+    """A gripper path of straight segments and the joint motion that follows it.
+
+    ``t`` (M,) [s], ``p`` (M, 3) and ``pd`` (M, 3) the gripper point and its velocity [m, m/s],
+    ``q``, ``qd``, ``qdd`` (M, 5) the joints (derivatives by finite differences), ``branch``
+    the IK slot used throughout (an index into :data:`IK_BRANCHES`), ``via`` the sample
+    indices of the corners.
+    """
+
+    t: np.ndarray
+    p: np.ndarray
+    pd: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    branch: int
+    via: np.ndarray
+
+
+def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME, branch=None):
+    """Move the gripper along straight lines through ``points`` at constant pitch.
+
+    Each segment follows :func:`lib.trajectory.blend_profile` (accelerate, cruise at ``u``,
+    decelerate, with ``t1 = t2 / r``), so the gripper stops at every corner. The joints come
+    from :func:`ik_batch`, on one branch for the whole path, within the joint limits.
+
+    Parameters
+    ----------
+    points : array_like, shape (K, 3)
+        Corners of the path [m], K >= 2, consecutive ones distinct.
+    pitch : float
+        Constant pitch [rad] (the report: -pi/2, a horizontal approach).
+    u, r : float
+        Cruise speed [m/s] and the ratio ``t2 / t1`` of the blend profile.
+    roll : float
+        Constant q5 [rad].
+    dt : float
+        Sample time [s].
+    branch : int, optional
+        The IK slot to use; by default the first one that works for the whole path.
+
+    Returns
+    -------
+    LineTrajectory
+
+    Raises
+    ------
+    ValueError
+        If no single branch reaches every sample within the joint limits without a joint
+        jumping by more than :data:`MAX_JOINT_STEP` between samples (the message names the
+        first sample where each branch fails), or for bad arguments.
+    """
+    points = finite_array(points, "points")
+    if points.ndim != 2 or points.shape[1] != 3 or points.shape[0] < 2:
+        raise ValueError(f"points must have shape (K, 3) with K >= 2, got {points.shape}")
+    lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    if np.any(lengths <= 0):
+        raise ValueError("consecutive points must differ")
+    t_all, p_all, pd_all, via = [], [], [], [0]
+    start = 0.0
+    for k, length in enumerate(lengths):  # a few segments; each is vectorised
+        prof = trajectory.blend_profile(length, u, r, dt=dt)
+        direction = (points[k + 1] - points[k]) / length
+        keep = slice(None) if k == len(lengths) - 1 else slice(0, -1)
+        t_all.append(prof.t[keep] + start)
+        p_all.append(points[k] + prof.q[keep] * direction)
+        pd_all.append(prof.qd[keep] * direction)
+        start += prof.t[-1]
+        via.append(via[-1] + len(prof.t) - 1)
+    t, p, pd = np.concatenate(t_all), np.concatenate(p_all), np.concatenate(pd_all)
+    q_all, ok = ik_batch(p, pitch, roll)
+    filled = np.where(ok[..., None], q_all, 0.0)
+    usable = ok & within_limits(filled)
+    steps = np.abs(wrap(np.diff(filled, axis=0))).max(axis=-1)  # (M - 1, 4)
+    smooth = np.concatenate([np.ones((1, 4), bool), steps <= MAX_JOINT_STEP], axis=0)
+    good = usable & smooth
+    candidates = range(4) if branch is None else [int(branch)]
+    for slot in candidates:
+        if good[:, slot].all():
+            q = q_all[:, slot]
+            qd = np.gradient(q, t, axis=0)
+            qdd = np.gradient(qd, t, axis=0)
+            return LineTrajectory(t=t, p=p, pd=pd, q=q, qd=qd, qdd=qdd, branch=slot,
+                                  via=np.array(via))
+    reasons = []
+    for slot in candidates:
+        first = int(np.argmin(good[:, slot]))
+        why = ("unreachable" if not ok[first, slot] else
+               "outside the joint limits" if not usable[first, slot] else "a joint jumps")
+        reasons.append(f"{IK_BRANCHES[slot]}: {why} at sample {first}, p = {p[first].round(4)}")
+    raise ValueError("no IK branch follows the whole straight-line path: " + "; ".join(reasons))
