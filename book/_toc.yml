@@ -6,6 +6,7 @@ parts:
     chapters:
       - file: chapters/01_forward_kinematics
       - file: chapters/02_inverse_kinematics
+      - file: chapters/03_trajectory_planning
   - caption: Appendix
     chapters:
       - file: appendix/errata

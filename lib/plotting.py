@@ -142,18 +142,35 @@ def configurations_figure(qs, labels, *, faded=None, label_at="tool", figsize=(6
     return fig, ax
 
 
+def draw_spheres(ax, spheres, *, colour="tab:red", alpha=0.35):
+    """Draw spheres (objects with ``centre`` and ``radius``) on a 3-D axis; returns artists."""
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 24), np.linspace(0, np.pi, 12))
+    artists = []
+    for sp in spheres:
+        c, r = np.asarray(sp.centre), sp.radius
+        artists.append(ax.plot_surface(c[0] + r * np.cos(u) * np.sin(v),
+                                       c[1] + r * np.sin(u) * np.sin(v),
+                                       c[2] + r * np.cos(v), color=colour, alpha=alpha,
+                                       linewidth=0))
+    return artists
+
+
 def animate_arm(q_path, *, show_frames=False, trail=True, interval=80, figsize=(5.4, 5.0),
-                dpi=72, title=None, **view):
+                dpi=72, title=None, spheres=(), guide=None, **view):
     """Animate the arm along joint vectors ``q_path`` (frames, 5) [rad].
 
-    The tool point leaves a trail when ``trail`` is set. Returns the ``FuncAnimation``; show it
-    with :func:`animation_html`.
+    The tool point leaves a trail when ``trail`` is set; ``spheres`` are drawn as obstacles and
+    ``guide`` (k, 3), if given, as a dashed line (say, the planned path). Returns the
+    ``FuncAnimation``; show it with :func:`animation_html`.
     """
     q_path = np.asarray(q_path, dtype=float)
     fig = plt.figure(figsize=figsize, dpi=dpi)
     ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
     if title:
         ax.set_title(title, fontsize=10)
+    draw_spheres(ax, spheres)
+    if guide is not None:
+        ax.plot(*np.asarray(guide).T, "--", color="0.5", lw=1)
     artists = draw_arm(ax, q_path[0], show_frames=show_frames)
     tool = lynxmotion.position(q_path)
     (path_line,) = ax.plot([], [], [], color="tab:orange", lw=1.5)
@@ -278,4 +295,27 @@ def count_maps_figure(maps, *, figsize=None):
         image = count_map(ax, m["counts"], m["extent"], title=m["title"],
                           xlabel=m.get("xlabel", "x [m]"))
     fig.colorbar(image, ax=list(axes), ticks=range(5), label="number of solutions", shrink=0.85)
+    return fig
+
+
+def profiles_figure(t, q, qd, qdd, *, via_times=(), labels=None, title=None, units="deg"):
+    """Position, velocity and acceleration against time, one line per column, stacked.
+
+    ``q``, ``qd``, ``qdd`` are (M, n) in radians (shown in degrees when ``units="deg"``) or
+    any unit (``units`` is then its name); dotted lines mark ``via_times``.
+    """
+    scale = np.degrees(1.0) if units == "deg" else 1.0
+    fig, axes = plt.subplots(3, 1, figsize=(8.0, 6.5), sharex=True, layout="constrained")
+    names = [f"position [{units}]", f"velocity [{units}/s]", f"acceleration [{units}/s²]"]
+    for ax, values, name in zip(axes, (q, qd, qdd), names, strict=True):
+        lines = ax.plot(t, np.asarray(values) * scale)
+        for tv in via_times:
+            ax.axvline(tv, color="0.7", lw=0.8, ls=":")
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.3)
+    if labels:
+        axes[0].legend(lines, labels, ncol=len(labels), fontsize=8, loc="upper right")
+    axes[-1].set_xlabel("t [s]")
+    if title:
+        axes[0].set_title(title)
     return fig

@@ -9,7 +9,7 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 import numpy as np
 
-from lib import lynxmotion, plotting
+from lib import lynxmotion, plotting, trajectory
 
 # room for the description on the left and the value read out on the right
 SLIDER_STYLE = {"description_width": "90px"}
@@ -91,3 +91,30 @@ def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
     out = w.interactive_output(show, sliders)
     return w.VBox([w.VBox(list(sliders.values())), out])
 
+
+
+def blend_panel(distance=0.0707, u=0.1, r=3.0):
+    """Sliders for the cruise speed ``u`` [m/s] and the ratio ``r = t2 / t1`` that redraw the
+    blend profile s(t), its speed and acceleration for one segment of ``distance`` [m].
+
+    Returns the ``ipywidgets.VBox`` to display.
+    """
+    sliders = {
+        "u": w.FloatSlider(value=u, min=0.02, max=0.3, step=0.01, description="u [m/s]",
+                           continuous_update=False, style=SLIDER_STYLE,
+                           layout=w.Layout(**SLIDER_LAYOUT)),
+        "r": w.FloatSlider(value=r, min=1.0, max=10.0, step=0.5, description="r = t2/t1",
+                           continuous_update=False, style=SLIDER_STYLE,
+                           layout=w.Layout(**SLIDER_LAYOUT)),
+    }
+
+    def show(u, r):
+        prof = trajectory.blend_profile(distance, u, r)
+        fig = plotting.profiles_figure(prof.t, prof.q, prof.qd, prof.qdd, units="m",
+                                       title=f"one segment of {distance:.4f} m:"
+                                             f" T = {prof.t[-1]:.2f} s")
+        fig.set_size_inches(7.0, 5.0)
+        plt.show()
+
+    out = w.interactive_output(show, sliders)
+    return w.VBox([w.VBox(list(sliders.values())), out])
