@@ -319,3 +319,18 @@ def profiles_figure(t, q, qd, qdd, *, via_times=(), labels=None, title=None, uni
     if title:
         axes[0].set_title(title)
     return fig
+
+
+def paths_figure(paths, corners, *, spheres=(), figsize=(6.5, 5.5), **view):
+    """Gripper paths in 3-D: ``paths`` maps a label to an (M, 3) array; ``corners`` (K, 3)
+    are marked and joined by dashed straight lines."""
+    fig = plt.figure(figsize=figsize)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    corners = np.asarray(corners)
+    ax.plot(*corners.T, "k--", lw=0.8, label="straight lines")
+    ax.scatter(*corners.T, color="k", s=15)
+    for label, p in paths.items():
+        ax.plot(*np.asarray(p).T, lw=1.8, label=label)
+    draw_spheres(ax, spheres)
+    ax.legend(loc="upper left", fontsize=8)
+    return fig, ax

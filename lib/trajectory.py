@@ -155,7 +155,7 @@ def via_points(points, *, mode="rest", samples=SAMPLES_PER_SEGMENT, dt=SAMPLE_TI
     return Trajectory(t=t, q=q, qd=qd, qdd=qdd)
 
 
-def blend_profile(distance, u, r, t=None, *, dt=SAMPLE_TIME):
+def blend_profile(distance, u, r, t=None, *, dt=SAMPLE_TIME, duration=None):
     """Path length s(t) that accelerates, cruises at speed ``u`` and decelerates.
 
     The report's linear segments (section 1.3.2; its eq. 1.22 is garbled and is derived anew
@@ -179,6 +179,8 @@ def blend_profile(distance, u, r, t=None, *, dt=SAMPLE_TIME):
         Sample times; by default ``0, dt, 2 dt, ...`` up to and including ``T``.
     dt : float
         Time step of the default samples [s].
+    duration : float, optional
+        Time available for the motion [s]; the profile must fit in it.
 
     Returns
     -------
@@ -188,8 +190,9 @@ def blend_profile(distance, u, r, t=None, *, dt=SAMPLE_TIME):
     Raises
     ------
     ValueError
-        If ``distance`` or ``u`` is not positive, or ``r < 1`` (the blends would be longer
-        than half the motion and the speed would never reach ``u``).
+        If ``distance`` or ``u`` is not positive, ``r < 1`` (the blends would be longer than
+        half the motion and the speed would never reach ``u``), or ``u`` is too low to cover
+        the distance within ``duration``.
     """
     D = _duration(distance, "distance")
     u = _duration(u, "u")
@@ -202,6 +205,11 @@ def blend_profile(distance, u, r, t=None, *, dt=SAMPLE_TIME):
     t2 = D / u
     t1 = t2 / r
     T = t1 + t2
+    if duration is not None and T > _duration(duration, "duration") + 1e-12:
+        raise ValueError(
+            f"u = {u} m/s is too low to cover {D} in {duration} s with r = {r}: the motion "
+            f"takes {T:.4g} s; u must be at least {D * (1 + 1 / r) / duration:.4g}"
+        )
     a = u / t1
     if t is None:
         t = np.append(np.arange(0.0, T, _duration(dt, "dt")), T)

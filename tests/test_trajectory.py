@@ -96,6 +96,11 @@ def test_blend_profile_is_continuous_and_integrates():
     assert set(np.round(sdd, 9)) == {0.0, round(0.2 / (0.5 / 3), 9), round(-0.2 / (0.5 / 3), 9)}
 
 
+def test_blend_profile_fits_a_duration_exactly_at_the_lowest_speed():
+    # 1 m in 3 s with r = 2 needs u = 1 * (1 + 1/2) / 3 = 0.5 m/s
+    assert trajectory.blend_profile(1.0, 0.5, 2.0, duration=3.0).t[-1] == pytest.approx(3.0)
+
+
 def test_blend_profile_agrees_with_roboticstoolbox_trapezoidal():
     for distance, u, r in [(1.0, 0.5, 2.0), (0.3, 0.2, 4.0), (2.0, 1.5, 1.0)]:
         T = distance / u * (1 + 1 / r)
@@ -113,6 +118,7 @@ def test_blend_profile_agrees_with_roboticstoolbox_trapezoidal():
         (lambda: trajectory.blend_profile(1.0, 0.0, 2.0), "u must be positive"),
         (lambda: trajectory.blend_profile(-1.0, 0.5, 2.0), "distance must be positive"),
         (lambda: trajectory.blend_profile(1.0, 0.5, 2.0, t=[0, 99]), "t must be"),
+        (lambda: trajectory.blend_profile(1.0, 0.5, 2.0, duration=2.9), "too low to cover"),
         (lambda: trajectory.quintic(0, 1, 0.0, [0.0]), "duration must be positive"),
         (lambda: trajectory.quintic(0, 1, 1.0, [2.0]), "t must be"),
         (lambda: trajectory.quintic(0, np.nan, 1.0, [0.0]), "q1 must be finite"),
