@@ -6,7 +6,7 @@ from hypothesis.extra.numpy import arrays
 from numpy.testing import assert_allclose
 from roboticstoolbox import DHRobot, RevoluteMDH
 
-from lib import lynxmotion
+from lib import dh, lynxmotion
 
 # The reference: the SPEC's DH table typed afresh, not read from lib.
 REFERENCE = DHRobot(
@@ -27,6 +27,13 @@ def test_fk_equals_roboticstoolbox_on_random_configurations():
     q = np.random.default_rng(11).uniform(-np.pi, np.pi, (2000, 5))
     expected = np.array(REFERENCE.fkine(q).A)
     assert_allclose(lynxmotion.fk(q), expected, rtol=0, atol=1e-12)
+
+
+def test_closed_form_fk_equals_the_product_of_the_link_transforms():
+    q = np.random.default_rng(15).uniform(-2 * np.pi, 2 * np.pi, (3000, 5))
+    chain = dh.chain_transform(lynxmotion.ALPHA, lynxmotion.A, lynxmotion.D, q)
+    assert_allclose(lynxmotion.fk(q), chain, rtol=0, atol=1e-14)
+    assert_allclose(lynxmotion.frames(q)[:, -1], chain, rtol=0, atol=0)
 
 
 def test_fk_batched_equals_one_at_a_time():
