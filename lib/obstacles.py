@@ -41,6 +41,22 @@ def segment_distance(a, b, c):
     return np.linalg.norm(a + t[..., None] * ab - c, axis=-1)
 
 
+def path_deviation(points, corners, corner_index):
+    """Largest distance [m] of path samples from the straight segments between corners.
+
+    ``points`` (M, 3) are the samples, ``corners`` (K, 3) the corners, and ``corner_index``
+    (K,) the sample at which each corner is reached; sample ``i`` belongs to the segment that
+    starts at the last corner reached at or before it.
+    """
+    points, corners = finite_array(points, "points"), finite_array(corners, "corners")
+    corner_index = np.asarray(corner_index)
+    if corner_index.shape != (len(corners),) or len(corners) < 2:
+        raise ValueError("corner_index must give one sample index per corner, for 2+ corners")
+    segment = np.searchsorted(corner_index, np.arange(len(points)), side="right") - 1
+    segment = np.clip(segment, 0, len(corners) - 2)
+    return segment_distance(corners[segment], corners[segment + 1], points).max()
+
+
 def link_clearance(joints, spheres):
     """Clearance of a chain of segments from every sphere, for every sample.
 

@@ -27,6 +27,17 @@ def test_line_trajectory_stays_on_the_segments_without_flips():
     assert_allclose(speed[path.via], 0.0, atol=1e-12)  # it stops at every corner
 
 
+def test_path_deviation_measures_the_distance_from_each_samples_own_segment():
+    corners = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
+    points = np.array([[0.0, 0.0, 0.0], [0.5, 0.01, 0.0], [1.0, 0.0, 0.0], [1.03, 0.5, 0.0],
+                       [1.0, 1.0, 0.0]])
+    assert obstacles.path_deviation(points, corners, [0, 2, 4]) == pytest.approx(0.03)
+    # measured against its own segment, (0.5, 0.01) is 0.01 off, not its distance to segment 2
+    assert obstacles.path_deviation(points[:3], corners[:2], [0, 2]) == pytest.approx(0.01)
+    with pytest.raises(ValueError, match="corner_index"):
+        obstacles.path_deviation(points, corners, [0, 4])
+
+
 def test_line_trajectory_refuses_a_line_out_of_reach():
     with pytest.raises(ValueError, match="no IK branch follows"):
         lynxmotion.line_trajectory([[0.2, 0.0, 0.1], [0.45, 0.0, 0.1]], PITCH, u=0.1, r=3)
