@@ -7,6 +7,10 @@ parts:
       - file: chapters/01_forward_kinematics
       - file: chapters/02_inverse_kinematics
       - file: chapters/03_trajectory_planning
+  - caption: "Part II: the planar 3-RRR parallel robot"
+    numbered: true
+    chapters:
+      - file: chapters/04_parallel_robot
   - caption: Appendix
     chapters:
       - file: appendix/errata

@@ -9,7 +9,7 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 import numpy as np
 
-from lib import lynxmotion, plotting, trajectory
+from lib import lynxmotion, parallel, plotting, trajectory
 
 # room for the description on the left and the value read out on the right
 SLIDER_STYLE = {"description_width": "90px"}
@@ -118,3 +118,48 @@ def blend_panel(distance=0.0707, u=0.1, r=3.0):
 
     out = w.interactive_output(show, sliders)
     return w.VBox([w.VBox(list(sliders.values())), out])
+
+
+def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
+    """Sliders x, y [mm], alpha [deg] and a working-mode menu that redraw the planar 3-RRR.
+
+    A pose out of reach draws the base alone and names the legs that cannot reach it.
+    Returns the ``ipywidgets.VBox`` to display.
+    """
+
+    robot = robot or parallel.Planar3RRR()
+    if not robot.reachable(*np.asarray(pose0[:2], float), np.radians(pose0[2])):
+        raise ValueError(f"pose0 = {pose0} is out of reach of the robot")
+    make = {"style": SLIDER_STYLE, "layout": w.Layout(**SLIDER_LAYOUT),
+            "continuous_update": False}
+    top = int(np.ceil(robot.R * np.sqrt(3) / 2))
+    controls = {
+        "x": w.IntSlider(value=int(pose0[0]), min=0, max=int(np.ceil(robot.R)),
+                         description="x [mm]", **make),
+        "y": w.IntSlider(value=int(pose0[1]), min=0, max=top, description="y [mm]", **make),
+        "alpha": w.IntSlider(value=int(pose0[2]), min=-90, max=90,
+                             description="alpha [deg]", **make),
+        "mode": w.Dropdown(options=[parallel.mode_label(m) for m in parallel.MODES],
+                           value=mode, description="mode", style=SLIDER_STYLE),
+    }
+
+    def show(x, y, alpha, mode):
+        fig, ax = plt.subplots(figsize=(5.0, 4.6))
+        pose = (float(x), float(y), np.radians(alpha))
+        try:
+            theta, _ = robot.ik(*pose)
+        except ValueError as err:
+            base = np.vstack([robot.base, robot.base[:1]])
+            ax.plot(*base.T, color="0.3", ls="--")
+            ax.plot(x, y, "rx", ms=10)
+            ax.set(aspect="equal", title="out of reach: " + str(err).split("leg(s) ")[-1])
+            ax.title.set_fontsize(8)
+        else:
+            plotting.draw_parallel(ax, robot, pose, mode)
+            angles = np.degrees(robot.mode_angles(theta, mode))
+            ax.set_title("theta = (" + ", ".join(f"{a:.1f}" for a in angles) + ") deg",
+                         fontsize=10)
+        plt.show()
+
+    out = w.interactive_output(show, controls)
+    return w.VBox([w.VBox(list(controls.values())), out])

@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-MATH_MODULES = ["lib.dh", "lib.lynxmotion", "lib.trajectory", "lib.obstacles"]
+MATH_MODULES = ["lib.dh", "lib.lynxmotion", "lib.trajectory", "lib.obstacles", "lib.parallel"]
 
 
 @pytest.mark.parametrize("module", MATH_MODULES)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from lib import lynxmotion, plotting, widgets
+from lib import lynxmotion, parallel, plotting, widgets
 
 
 def test_draw_arm_puts_the_links_through_the_frame_origins():
@@ -58,3 +58,34 @@ def test_count_map_colours_each_count():
     colours = image.to_rgba(image.get_array())
     assert len({tuple(c) for c in colours.reshape(-1, 4)}) == 4  # four counts, four colours
     plt.close(fig)
+
+
+def test_draw_parallel_joins_base_elbow_and_platform_in_the_chosen_mode():
+    robot = parallel.Planar3RRR()
+    pose = (300.0, 180.0, np.radians(15))
+    theta, elbows = robot.ik(*pose)
+    fig, ax = plt.subplots()
+    art = plotting.draw_parallel(ax, robot, pose, "+-+", labels=True)
+    P = robot.platform(*pose)
+    for i, (prox, dist) in enumerate(art["legs"]):
+        m = elbows[i, 1 if i == 1 else 0]
+        assert_allclose(np.stack(prox.get_data(), -1), [robot.base[i], m])
+        assert_allclose(np.stack(dist.get_data(), -1), [m, P[i]])
+    assert_allclose(art["platform"].get_xy()[:3], P)
+    plt.close(fig)
+
+
+def test_parallel_animation_moves_the_legs_and_panel_names_unreachable_legs():
+    robot = parallel.Planar3RRR()
+    c = robot.centroid
+    poses = np.array([[c[0], c[1], 0.0], [c[0] + 30, c[1], 0.0], [c[0], c[1] + 30, 0.1]])
+    html = plotting.animation_html(plotting.animate_parallel(robot, poses)).data
+    frames = re.findall(r'frames\[(\d+)\] = "(data:image/[a-z]+;base64,[^"]+)"', html)
+    assert len({image for _, image in frames}) == 3
+    with pytest.raises(ValueError, match="pose0"):
+        widgets.parallel_panel(robot, pose0=(0, 0, 0))
+    panel = widgets.parallel_panel(robot)
+    x, y, alpha, mode = panel.children[0].children
+    assert (x.value, y.value, alpha.value, mode.value) == (250, 145, 0, "+++")
+    assert len(mode.options) == 8
+    plt.close("all")

@@ -1,0 +1,313 @@
+"""The planar 3-RRR robot: closure of every leg, workspace, forward kinematics, Jacobians."""
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+from scipy.optimize import least_squares
+
+from lib.parallel import FK_TOL, MODES, Planar3RRR, mode_label
+
+ROBOT = Planar3RRR()
+S, L, r, R = 170.0, 130.0, 130.0, 290.0 * np.sqrt(3.0)
+
+
+def random_reachable(n, seed=0):
+    """n reachable poses drawn uniformly from the box around the workspaces, |alpha| < 80 deg."""
+    rng = np.random.default_rng(seed)
+    poses = []
+    while len(poses) < n:  # bounded: about a third of the draws are reachable
+        x, y = rng.uniform(0, R, 2000), rng.uniform(-50, 450, 2000)
+        a = rng.uniform(-np.radians(80), np.radians(80), 2000)
+        ok = ROBOT.reachable(x, y, a)
+        poses.extend(np.stack([x, y, a], axis=-1)[ok].tolist())
+    return np.array(poses[:n])
+
+
+def test_table_2_1_geometry():
+    assert ROBOT.S == (S, S, S) and ROBOT.L == L and ROBOT.r == r
+    assert_allclose(ROBOT.R, 502.2947, atol=1e-4)
+    base = ROBOT.base
+    # an equilateral triangle of side R with PB1 at the origin and PB2 on the x axis
+    sides = np.linalg.norm(base - np.roll(base, 1, axis=0), axis=1)
+    assert_allclose(sides, R, rtol=1e-15)
+    assert_allclose(base[:2], [[0, 0], [R, 0]])
+
+
+def test_platform_is_equilateral_of_circumradius_r_and_turns_with_alpha():
+    pose = (200.0, 120.0, 0.3)
+    P = ROBOT.platform(*pose)
+    assert_allclose(np.linalg.norm(P - pose[:2], axis=1), r, rtol=1e-14)
+    assert_allclose(np.linalg.norm(P - np.roll(P, 1, axis=0), axis=1), r * np.sqrt(3), rtol=1e-14)
+    # eqs 2.4-2.6 as printed in the report, each in its own form
+    x, y, a = pose
+    phi = a + np.array([np.pi / 6, 5 * np.pi / 6, 3 * np.pi / 2])
+    printed = [
+        [x - r * np.cos(phi[0]), y - r * np.sin(phi[0])],
+        [x + r * np.cos(phi[1] - np.pi), y + r * np.sin(phi[1] - np.pi)],
+        [x - r * np.cos(2 * np.pi - phi[2]), y + r * np.sin(2 * np.pi - phi[2])],
+    ]
+    assert_allclose(P, printed, atol=1e-12)
+    # at alpha = 0 each platform joint points at its own base joint from the centroid
+    P0 = ROBOT.platform(*ROBOT.centroid, 0.0)
+    toward = ROBOT.base - ROBOT.centroid
+    cos = np.sum((P0 - ROBOT.centroid) * toward, axis=1) / (r * np.linalg.norm(toward, axis=1))
+    assert_allclose(cos, 1.0, atol=1e-14)
+
+
+def test_symmetric_pose_by_hand():
+    # centroid, alpha = 0: every leg spans e = 290 - 130 = 160 mm along its base direction
+    theta, _ = ROBOT.ik(*ROBOT.centroid, 0.0)
+    d = np.degrees(np.arccos((S**2 + 160**2 - L**2) / (2 * S * 160)))
+    c = np.array([30.0, 150.0, -90.0])
+    assert_allclose(np.degrees(theta), np.stack([c + d, c - d], axis=-1), atol=1e-12)
+
+
+def test_closure_both_branches_random_poses():
+    poses = random_reachable(300)
+    for x, y, a in poses:
+        theta, elbows = ROBOT.ik(x, y, a)
+        P = ROBOT.platform(x, y, a)
+        assert_allclose(np.linalg.norm(elbows - ROBOT.base[:, None], axis=-1), S, atol=1e-9)
+        assert_allclose(np.linalg.norm(elbows - P[:, None], axis=-1), L, atol=1e-9)
+        assert_allclose(elbows, ROBOT.elbows(theta), atol=1e-12)
+
+
+def circle_elbows(pb, pp, s, ell):
+    """Both intersections of circle(pb, s) and circle(pp, ell): an independent elbow formula."""
+    d = np.linalg.norm(pp - pb)
+    a = (s**2 - ell**2 + d**2) / (2 * d)
+    h = np.sqrt(s**2 - a**2)
+    u = (pp - pb) / d
+    n = np.array([-u[1], u[0]])
+    return pb + a * u + h * n, pb + a * u - h * n  # left of PB->PP first
+
+
+@given(st.integers(0, 10_000))
+def test_ik_matches_circle_intersection(seed):
+    x, y, a = random_reachable(1, seed)[0]
+    _, elbows = ROBOT.ik(x, y, a)
+    P = ROBOT.platform(x, y, a)
+    for i in range(3):
+        left, right = circle_elbows(ROBOT.base[i], P[i], S, L)
+        assert_allclose(elbows[i], [left, right], atol=1e-8)
+
+
+def test_working_mode_is_the_branch_choice():
+    pose = (260.0, 150.0, 0.2)
+    theta, _ = ROBOT.ik(*pose)
+    for mode in MODES:
+        assert ROBOT.working_mode(pose, ROBOT.mode_angles(theta, mode)) == mode
+        assert ROBOT.mode_angles(theta, mode_label(mode)).tolist() == (
+            ROBOT.mode_angles(theta, mode).tolist())
+
+
+def test_reachable_equals_ik_success():
+    rng = np.random.default_rng(1)
+    x, y = rng.uniform(-100, 600, 3000), rng.uniform(-150, 500, 3000)
+    a = rng.uniform(-np.pi, np.pi, 3000)
+    mask = ROBOT.reachable(x, y, a)
+    assert 50 < mask.sum() < 2950  # both answers occur
+    for xi, yi, ai, ok in zip(x, y, a, mask, strict=True):
+        try:
+            ROBOT.ik(xi, yi, ai)
+            succeeded = True
+        except ValueError:
+            succeeded = False
+        assert succeeded == ok
+
+
+def test_unreachable_pose_names_the_legs():
+    # far to the right of PB2: legs A and C are too short, B can reach
+    x, y = ROBOT.base[1] + [150.0, 0.0]
+    with pytest.raises(ValueError, match=r"leg\(s\) A .*C ") as err:
+        ROBOT.ik(x, y, 0.0)
+    assert " B " not in str(err.value)
+
+
+def test_workspace_mask_equals_reachable_on_its_grid_and_covers_it():
+    ws = ROBOT.workspace(0.4, resolution=4.0)
+    X, Y = np.meshgrid(ws.x, ws.y)
+    assert_allclose(ws.mask, ROBOT.reachable(X, Y, 0.4))
+    assert ws.mask.sum() > 100
+    # the bounding box is not too small: nothing reachable just outside it
+    rng = np.random.default_rng(2)
+    x0, x1, y0, y1 = ws.extent
+    px, py = rng.uniform(x0 - 200, x1 + 200, 20000), rng.uniform(y0 - 200, y1 + 200, 20000)
+    outside = (px < x0) | (px > x1) | (py < y0) | (py > y1)
+    assert not ROBOT.reachable(px[outside], py[outside], 0.4).any()
+
+
+def test_workspace_area_converges():
+    areas = [ROBOT.workspace(0.3, res).area for res in (8.0, 4.0, 2.0, 1.0, 0.5)]
+    diffs = np.abs(np.diff(areas))
+    assert diffs[-1] < diffs[0]
+    assert abs(areas[-1] - areas[-2]) / areas[-1] < 2e-3
+    # Monte Carlo over the box, 200k samples: agrees within 4 standard errors
+    ws = ROBOT.workspace(0.3, 0.5)
+    x0, x1, y0, y1 = ws.extent
+    rng = np.random.default_rng(3)
+    n = 200_000
+    hit = ROBOT.reachable(rng.uniform(x0, x1, n), rng.uniform(y0, y1, n), 0.3)
+    box = (x1 - x0) * (y1 - y0)
+    p = hit.mean()
+    assert abs(box * p - areas[-1]) < 4 * box * np.sqrt(p * (1 - p) / n)
+
+
+def test_workspace_symmetries():
+    # reflection in x = R/2 swaps legs A and B and maps alpha to -alpha
+    for alpha in (0.2, 0.7):
+        ws = ROBOT.workspace(alpha, 2.0)
+        X, Y = np.meshgrid(ws.x, ws.y)
+        assert_allclose(ROBOT.reachable(R - X, Y, -alpha), ws.mask)
+    # turning the whole robot by 120 deg about the centroid maps it to itself (same alpha)
+    ws = ROBOT.workspace(0.2, 2.0)
+    X, Y = np.meshgrid(ws.x, ws.y)
+    c = ROBOT.centroid
+    rot = np.array([[np.cos(2 * np.pi / 3), -np.sin(2 * np.pi / 3)],
+                    [np.sin(2 * np.pi / 3), np.cos(2 * np.pi / 3)]])
+    P = (np.stack([X, Y], axis=-1) - c) @ rot.T + c
+    assert_allclose(ROBOT.reachable(P[..., 0], P[..., 1], 0.2), ws.mask)
+
+
+def test_fk_recovers_the_ik_pose_in_every_mode():
+    for k, (x, y, a) in enumerate(random_reachable(12, seed=4)):
+        theta, _ = ROBOT.ik(x, y, a)
+        for mode in MODES:
+            t = ROBOT.mode_angles(theta, mode)
+            poses = ROBOT.fk(t)
+            assert 1 <= len(poses) <= 6, (k, mode)
+            err = np.abs(poses - [x, y, a])
+            err[:, 2] = np.abs(np.angle(np.exp(1j * (poses[:, 2] - a))))
+            assert err.max(axis=1).min() < 1e-7, (k, mode)
+            assert ROBOT.loop_residuals(poses, t).max() < FK_TOL
+            only = ROBOT.fk(t, mode)
+            assert all(ROBOT.working_mode(p, t) == mode for p in only)
+            assert err.max(axis=1).min() < 1e-7 and len(only) >= 1
+
+
+@pytest.mark.parametrize(("seed", "mode"), [(6, (0, 1, 0)), (7, (0, 0, 0)), (8, (1, 1, 0))])
+def test_fk_finds_every_root_that_newton_finds(seed, mode):
+    # seed 6 has a root where the circles of legs A and B are within 0.1 mm of tangency
+    rng = np.random.default_rng(seed)
+    x, y, a = random_reachable(1, seed=seed)[0]
+    theta, _ = ROBOT.ik(x, y, a)
+    t = ROBOT.mode_angles(theta, mode)
+    found = ROBOT.fk(t)
+    assert len(found) <= 6  # the forward problem of a 3-RPR loop is a sextic
+    c = ROBOT.centroid
+    for _ in range(150):
+        start = [c[0] + rng.uniform(-250, 250), c[1] + rng.uniform(-250, 250),
+                 rng.uniform(-np.pi, np.pi)]
+        sol = least_squares(lambda p: ROBOT.loop_residuals(p, t), start, xtol=1e-15,
+                            ftol=1e-15, gtol=1e-15)
+        if ROBOT.loop_residuals(sol.x, t).max() < 1e-7:
+            d = np.abs(found - sol.x)
+            d[:, 2] = np.abs(np.angle(np.exp(1j * (found[:, 2] - sol.x[2]))))
+            assert d.max(axis=1).min() < 1e-5, sol.x
+
+
+def test_jacobian_matches_finite_differences():
+    pose = np.array([*ROBOT.centroid, 0.0]) + [20.0, -10.0, 0.1]
+    theta, _ = ROBOT.ik(*pose)
+    for mode in [(0, 0, 0), (1, 0, 1)]:
+        t = ROBOT.mode_angles(theta, mode)
+        A, B = ROBOT.jacobians(pose, t)
+        J = np.linalg.solve(A, B)  # pose rates per unit joint rate
+        h = 1e-5
+        for k in range(3):
+            step = np.eye(3)[k] * h
+            ends = []
+            for tt in (t + step, t - step):
+                p = ROBOT.fk(tt)
+                ends.append(p[np.argmin(np.linalg.norm(p - pose, axis=1))])
+            assert_allclose((ends[0] - ends[1]) / (2 * h), J[:, k], rtol=1e-6, atol=1e-6)
+
+
+def test_jacobian_singularities_have_their_meaning():
+    # det B = 0 on the workspace boundary: leg A stretched (e = S + L)
+    c = ROBOT.centroid
+    direction = (ROBOT.platform(*c, 0.0)[0] - ROBOT.base[0]) / 160.0
+    pose = np.array([*(c + direction * (S + L - 160.0)), 0.0])
+    theta, _ = ROBOT.ik(*pose)
+    _, B = ROBOT.jacobians(pose, ROBOT.mode_angles(theta, (0, 0, 0)))
+    assert abs(B[0, 0]) < 1e-6 * S * L
+    # det A = 0 where the three distal lines meet in a point: check the geometry directly
+    ws, detA, _ = ROBOT.singularity_map(0.0, (0, 0, 0), resolution=2.0)
+    assert np.nanmin(detA) < 0 < np.nanmax(detA)  # the singular curve crosses this workspace
+    X, Y = np.meshgrid(ws.x, ws.y)
+
+    def miss(j, i):
+        """Distance [mm] of distal line C from the meeting point of distal lines A and B."""
+        x, y = X[j, i], Y[j, i]
+        theta, elbows = ROBOT.ik(x, y, 0.0)
+        M = elbows[:, 0]  # branch "+" of every leg
+        w = ROBOT.platform(x, y, 0.0) - M
+        q = M[0] + w[0] * np.linalg.solve(np.stack([w[0], -w[1]], axis=1), M[1] - M[0])[0]
+        d = q - M[2]
+        return abs(w[2, 0] * d[1] - w[2, 1] * d[0]) / L
+
+    near = np.unravel_index(np.nanargmin(np.abs(detA)), detA.shape)
+    far = np.unravel_index(np.nanargmax(np.abs(detA)), detA.shape)
+    assert miss(*near) < 1.0 < 50.0 < miss(*far)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [({"S": -1}, "S"), ({"S": (1, 2)}, "S"), ({"L": 0}, "L"), ({"r": np.nan}, "r"),
+     ({"R": "wide"}, "R")],
+)
+def test_bad_geometry_raises(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        Planar3RRR(**kwargs)
+
+
+def test_bad_arguments_raise():
+    with pytest.raises(ValueError, match="alpha"):
+        ROBOT.ik(250.0, 145.0, np.nan)
+    with pytest.raises(ValueError, match="x must be one number"):
+        ROBOT.ik([250.0, 260.0], 145.0, 0.0)
+    with pytest.raises(ValueError, match="resolution"):
+        ROBOT.workspace(0.0, 0.0)
+    with pytest.raises(ValueError, match="mode"):
+        ROBOT.fk([0.1, 0.2, 0.3], mode="+*+")
+    with pytest.raises(ValueError, match="theta"):
+        ROBOT.fk([0.1, 0.2])
+    with pytest.raises(ValueError, match="mode"):
+        ROBOT.singularity_map(0.0, (0, 2, 0))
+
+
+BOOK_POSES = [(*ROBOT.centroid, 0.0), (320.0, 200.0, np.radians(25))]  # chapter 4's P1, P2
+
+
+@pytest.mark.parametrize("pose", BOOK_POSES)
+def test_book_poses_match_circle_intersection(pose):
+    theta, elbows = ROBOT.ik(*pose)
+    P = ROBOT.platform(*pose)
+    for i in range(3):
+        for branch, m in enumerate(circle_elbows(ROBOT.base[i], P[i], S, L)):
+            angle = np.arctan2(*(m - ROBOT.base[i])[::-1])
+            assert abs(np.angle(np.exp(1j * (theta[i, branch] - angle)))) < 1e-12
+
+
+def test_book_assemblies_are_all_that_newton_finds():
+    # the chapter's six assembly modes of P2's "+++" angles, found again by Newton from 300
+    # random starts, with no other pose and none of the six missed
+    theta, _ = ROBOT.ik(*BOOK_POSES[1])
+    t = ROBOT.mode_angles(theta, "+++")
+    rng = np.random.default_rng(9)
+    roots = []
+    for _ in range(300):
+        start = [rng.uniform(0, R), rng.uniform(-50, 450), rng.uniform(-np.pi, np.pi)]
+        sol = least_squares(lambda p: ROBOT.loop_residuals(p, t), start, xtol=1e-15,
+                            ftol=1e-15, gtol=1e-15)
+        p = sol.x.copy()
+        p[2] = np.angle(np.exp(1j * p[2]))
+        if ROBOT.loop_residuals(p, t).max() < 1e-7 and not any(
+                np.abs(p - q).max() < 1e-5 for q in roots):
+            roots.append(p)
+    found = ROBOT.fk(t)
+    assert len(roots) == len(found) == 6
+    for p in roots:
+        assert np.abs(found - p).max(axis=1).min() < 1e-5
