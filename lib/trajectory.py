@@ -146,13 +146,18 @@ def via_points(points, *, mode="rest", samples=SAMPLES_PER_SEGMENT, dt=SAMPLE_TI
     T = samples * dt
     v = via_velocities(points, T) if mode == "through" else np.zeros_like(points)
     local = np.arange(samples + 1) * dt
-    parts = []
-    for k in range(points.shape[0] - 1):  # a few segments; each one is vectorised
-        seg = quintic(points[k], points[k + 1], T, local, qd0=v[k], qd1=v[k + 1])
-        keep = slice(None) if k == points.shape[0] - 2 else slice(0, -1)
-        parts.append((seg.t[keep] + k * T, seg.q[keep], seg.qd[keep], seg.qdd[keep]))
-    t, q, qd, qdd = (np.concatenate(x) for x in zip(*parts, strict=True))
-    return Trajectory(t=t, q=q, qd=qd, qdd=qdd)
+    segments, n = points.shape[0] - 1, points.shape[1]
+    # every segment and joint in one quintic call: columns are (segment, joint) pairs
+    seg = quintic(points[:-1].ravel(), points[1:].ravel(), T, local, qd0=v[:-1].ravel(),
+                  qd1=v[1:].ravel())
+
+    def join(x):
+        """(samples + 1, segments * n) -> one row per time, each via point sampled once."""
+        per_segment = x.reshape(samples + 1, segments, n).transpose(1, 0, 2)
+        return np.concatenate([per_segment[:, :-1].reshape(-1, n), per_segment[-1, -1:]])
+
+    t = np.concatenate([(local[:-1] + k * T) for k in range(segments)] + [[segments * T]])
+    return Trajectory(t=t, q=join(seg.q), qd=join(seg.qd), qdd=join(seg.qdd))
 
 
 def blend_profile(distance, u, r, t=None, *, dt=SAMPLE_TIME, duration=None):

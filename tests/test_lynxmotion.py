@@ -64,6 +64,11 @@ def test_closed_form_of_position_and_pitch():
     assert_allclose(lynxmotion.position(q), np.stack([np.cos(q1) * w, np.sin(q1) * w, z], -1),
                     atol=1e-15)
     assert_allclose(lynxmotion.pitch(q), q2 + q3 + q4)
+    # the position-only path agrees with the full pose and with the 4x4 link product
+    chain = dh.chain_transform(lynxmotion.ALPHA, lynxmotion.A, lynxmotion.D, q)
+    assert_allclose(lynxmotion.position(q), chain[:, :3, 3], atol=1e-15)
+    assert_allclose(lynxmotion.position(q), lynxmotion.fk(q)[:, :3, 3], atol=1e-16)
+    assert lynxmotion.position(q.reshape(2, 250, 5)).shape == (2, 250, 3)
 
 
 @settings(max_examples=300)
