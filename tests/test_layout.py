@@ -5,7 +5,8 @@ import sys
 
 import pytest
 
-MATH_MODULES = ["lib.dh", "lib.lynxmotion", "lib.trajectory", "lib.obstacles", "lib.parallel"]
+MATH_MODULES = ["lib.dh", "lib.lynxmotion", "lib.trajectory", "lib.obstacles", "lib.parallel",
+                "lib.bug"]
 
 
 @pytest.mark.parametrize("module", MATH_MODULES)

@@ -1,0 +1,370 @@
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+from shapely.geometry import LineString, Point, Polygon
+
+from lib import bug
+
+SAFETY = 0.1  # the planners' default
+TOL = bug.clearance_tolerance(SAFETY) + 1e-9  # buffer chord error, 6.8e-5 here
+
+
+def box(x0, y0, x1, y1):
+    return np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], dtype=float)
+
+
+def union_of(obstacles):
+    return shapely.unary_union([Polygon(o) for o in obstacles])
+
+
+def clearance(path, obstacles):
+    """Smallest distance of any path segment to the real obstacles."""
+    u = union_of(obstacles)
+    return min(LineString(path[i:i + 2]).distance(u) for i in range(len(path) - 1))
+
+
+def planners(obstacles, start, goal, **kw):
+    return {
+        "bug1": bug.bug1(obstacles, start, goal, **kw),
+        "bug2": bug.bug2(obstacles, start, goal, **kw),
+        "tangent R=0": bug.tangent_bug(obstacles, start, goal, sensor_range=0, **kw),
+        "tangent R=1": bug.tangent_bug(obstacles, start, goal, sensor_range=1, **kw),
+        "tangent R=inf": bug.tangent_bug(obstacles, start, goal, **kw),
+    }
+
+
+# --------------------------------------------------------------------------- sensor
+
+
+def test_sensor_agrees_with_dense_sampling_along_each_ray():
+    world = bug.report_world()
+    u = union_of(world.obstacles)
+    rng = np.random.default_rng(5)
+    h = 1e-3
+    lam = np.arange(0, 9, h)
+    checked = 0
+    for _ in range(6):
+        while True:
+            x = rng.uniform([0.5, 1.5], [7.5, 6.5])
+            if u.distance(Point(x)) > 0.05:
+                break
+        angles, ranges = bug.scan(world.obstacles, x, n_rays=90)
+        for a, r in zip(angles, ranges, strict=True):
+            pts = x + lam[:, None] * [np.cos(a), np.sin(a)]
+            inside = np.flatnonzero(shapely.intersects_xy(u, pts[:, 0], pts[:, 1]))
+            if len(inside) == 0:
+                assert r == np.inf  # nothing within the 9 units sampled (the world is smaller)
+                continue
+            first = lam[inside[0]]
+            assert first - h - 1e-12 <= r <= first + 1e-12
+            checked += 1
+    assert checked > 100
+
+
+def test_sensor_never_sees_a_wall_behind_a_nearer_one():
+    near, far = box(2.0, -1.0, 2.2, 1.0), box(4.0, -3.0, 4.2, 3.0)
+    angles, ranges = bug.scan([near, far], (0, 0), n_rays=720)
+    c = np.cos(angles)
+    t = np.abs(np.tan(angles))
+    hits_near = (c > 0) & (2.0 * t <= 1.0)
+    hits_far = (c > 0) & ~hits_near & (4.0 * t <= 3.0)
+    assert_allclose(ranges[hits_near], 2.0 / c[hits_near], rtol=1e-12)
+    assert np.all(ranges[hits_near] < 2.3)  # the far wall, at 4 and beyond, is never reported
+    # a ray passing the near wall's end meets its side x in [2, 2.2] or the far wall
+    assert np.all(ranges[hits_far] >= 2.0 / c[hits_far] - 1e-12)
+    assert np.all(np.isinf(ranges[c <= 0]))
+
+
+def test_sensor_range_limit_and_the_tactile_sensor():
+    wall = [box(2.0, -1.0, 3.0, 1.0)]
+    _, ranges = bug.scan(wall, (0, 0), n_rays=36, sensor_range=1.9)
+    assert np.all(np.isinf(ranges))
+    _, ranges = bug.scan(wall, (0, 0), n_rays=36, sensor_range=2.5)
+    assert ranges[0] == pytest.approx(2.0) and np.isfinite(ranges).sum() == 5  # |theta|<=20 deg
+    assert np.all(ranges[np.isfinite(ranges)] <= 2.5)
+    _, ranges = bug.scan(wall, (0, 0), n_rays=36, sensor_range=0)
+    assert np.all(np.isinf(ranges))
+    _, ranges = bug.scan(wall, (2.0, 0.0), n_rays=36, sensor_range=0)  # touching the wall
+    assert np.any(ranges == 0) and np.all((ranges == 0) | np.isinf(ranges))
+
+
+def test_scan_is_batched_over_positions():
+    world = bug.report_world()
+    xs = np.array([[1.0, 2.0], [7.0, 6.0], [4.0, 1.0]])
+    _, batch = bug.scan(world.obstacles, xs, n_rays=60)
+    for x, row in zip(xs, batch, strict=True):
+        assert_allclose(row, bug.scan(world.obstacles, x, n_rays=60)[1])
+
+
+@settings(max_examples=60)
+@given(st.floats(-3, 3), st.floats(-3, 3), st.floats(0.2, 2), st.floats(0.2, 2),
+       st.integers(8, 64))
+def test_every_hit_is_the_first_point_on_the_obstacle(cx, cy, w, h, n):
+    obstacles = [box(cx, cy, cx + w, cy + h), np.array([(-4.0, 3.5), (-1.0, 3.5), (-2.5, 5.0)])]
+    u = union_of(obstacles)
+    x = np.array([0.0, 0.0])
+    if u.distance(Point(x)) < 1e-3:
+        return
+    angles, ranges = bug.scan(obstacles, x, n_rays=n)
+    for a, r in zip(angles, ranges, strict=True):
+        d = np.array([np.cos(a), np.sin(a)])
+        if np.isinf(r):
+            assert not LineString([x, x + 20 * d]).intersects(u)
+        else:
+            assert u.boundary.distance(Point(x + r * d)) < 1e-9
+            assert not LineString([x, x + (r - 1e-7) * d]).intersects(u)
+
+
+# --------------------------------------------------------------------------- endpoints
+
+
+def test_endpoints_of_one_box_are_its_silhouette_corners():
+    angles, ranges = bug.scan([box(2.0, -0.5, 3.0, 0.5)], (0, 0), n_rays=360)
+    points, intervals = bug.endpoints((0, 0), angles, ranges)
+    # the corners (2, +-0.5) are at +-14.04 deg: the last rays on the box are 346 and 14
+    assert intervals.tolist() == [[346, 374]]
+    assert_allclose(points, [[2.0, 2.0 * np.tan(np.radians(-14))],
+                             [2.0, 2.0 * np.tan(np.radians(14))]], atol=1e-12)
+
+
+def test_an_occluding_box_splits_the_far_one_into_two_intervals():
+    near, far = box(2.0, -0.3, 2.5, 0.3), box(4.0, -1.0, 4.5, 1.0)
+    angles, ranges = bug.scan([near, far], (0, 0), n_rays=360)
+    points, intervals = bug.endpoints((0, 0), angles, ranges)
+    # near box: |theta| <= 8.53 deg; far box: 8.53 < |theta| <= 14.04 deg
+    assert intervals.tolist() == [[9, 14], [346, 351], [352, 368]]
+    assert_allclose(points[4], [2.0, 2.0 * np.tan(np.radians(-8))], atol=1e-12)
+    assert_allclose(points[5], [2.0, 2.0 * np.tan(np.radians(8))], atol=1e-12)
+    assert_allclose(points[0], [4.0, 4.0 * np.tan(np.radians(9))], atol=1e-12)
+
+
+def test_a_grazing_wall_is_one_interval_when_the_obstacles_are_known():
+    wall = [box(-10.0, 1.0, 10.0, 1.2)]
+    angles, ranges = bug.scan(wall, (0, 0), n_rays=360)
+    loose, _ = bug.endpoints((0, 0), angles, ranges, jump=0.2)
+    assert len(loose) > 2  # range jumps at grazing rays look like discontinuities
+    points, intervals = bug.endpoints((0, 0), angles, ranges, jump=0.2, obstacles=wall)
+    assert intervals.tolist() == [[6, 174]]  # the wall's ends are at 5.7 and 174.3 deg
+    assert_allclose(points[:, 1], 1.0)
+
+
+def test_endpoints_of_an_enclosing_scan_and_of_an_empty_one():
+    angles = np.linspace(0, 2 * np.pi, 8, endpoint=False)
+    points, intervals = bug.endpoints((0, 0), angles, np.ones(8))
+    assert points.shape == (0, 2) and intervals.tolist() == [[0, 7]]
+    points, intervals = bug.endpoints((0, 0), angles, np.full(8, np.inf))
+    assert points.shape == (0, 2) and intervals.shape == (0, 2)
+
+
+# --------------------------------------------------------------------------- worlds
+
+
+def test_named_worlds_are_as_documented():
+    report = bug.report_world()
+    assert report.start.tolist() == [1.0, 2.0] and report.goal.tolist() == [7.0, 6.0]
+    u = union_of(report.obstacles)
+    assert LineString([report.start, report.goal]).intersects(u)
+    lo, hi = [1.0, 2.0], [7.0, 6.0]
+    for o in report.obstacles:
+        assert np.all((o >= lo) & (o <= hi))
+    trap = bug.trap_world()
+    # the start is inside the U's hull, and the U opens away from the goal (to -x)
+    assert Polygon(trap.obstacles[0]).convex_hull.contains(Point(trap.start))
+    assert trap.goal[0] > trap.obstacles[0][:, 0].max()
+    enclosed = bug.enclosed_world()
+    ring = union_of(enclosed.obstacles)
+    assert len(ring.interiors) == 1 and Polygon(ring.interiors[0]).contains(Point(enclosed.goal))
+    assert set(bug.WORLDS) == {"report", "trap", "enclosed", "empty"}
+
+
+def test_random_obstacles_are_apart_and_clear_of_start_and_goal():
+    for seed in range(20):
+        obs = bug.random_obstacles((1, 2), (7, 6), 8, seed)
+        polys = [Polygon(o) for o in obs]
+        assert len(obs) >= 4
+        for i, p in enumerate(polys):
+            assert p.is_valid and p.area > 0 and p.convex_hull.area == pytest.approx(p.area)
+            assert p.distance(Point(1, 2)) > 0.3 and p.distance(Point(7, 6)) > 0.3
+            for q in polys[i + 1:]:
+                assert p.distance(q) > 0.4
+            assert np.all((obs[i] >= [1, 2]) & (obs[i] <= [7, 6]))
+
+
+def test_random_obstacles_are_deterministic():
+    a = bug.random_obstacles((1, 2), (7, 6), 6, 11)
+    b = bug.random_obstacles((1, 2), (7, 6), 6, np.random.default_rng(11))
+    c = bug.random_obstacles((1, 2), (7, 6), 6, 12)
+    assert len(a) == len(b) and all(np.array_equal(p, q) for p, q in zip(a, b, strict=True))
+    assert not all(np.array_equal(p, q) for p, q in zip(a, c, strict=False))
+
+
+# --------------------------------------------------------------------------- planners
+
+
+def random_case(seed):
+    """Start (1, 2) and goal (7, 6) for odd seeds, a random pair otherwise."""
+    rng = np.random.default_rng(1000 + seed)
+    if seed % 2:
+        start, goal = np.array([1.0, 2.0]), np.array([7.0, 6.0])
+    else:
+        for _ in range(100):
+            start, goal = rng.uniform(0, 8, 2), rng.uniform(0, 8, 2)
+            if np.abs(start - goal).min() >= 2:
+                break
+    return bug.random_obstacles(start, goal, 8, seed), start, goal
+
+
+def test_every_planner_reaches_the_goal_in_50_random_worlds_keeping_clearance():
+    blocked = 0
+    for seed in range(50):
+        obs, start, goal = random_case(seed)
+        blocked += LineString([start, goal]).intersects(union_of(obs))
+        for name, r in planners(obs, start, goal).items():
+            assert r.status == "reached", (seed, name, r.status)
+            assert r.reached and np.array_equal(r.path[0], start)
+            assert np.array_equal(r.path[-1], goal)
+            assert clearance(r.path, obs) >= SAFETY - TOL, (seed, name)
+            assert r.length >= np.linalg.norm(goal - start) - 1e-9
+    assert blocked >= 35  # most of these worlds make the planners go round something
+
+
+@pytest.mark.parametrize("name", ["report", "trap", "enclosed"])
+def test_named_worlds(name):
+    world = bug.WORLDS[name]()
+    for label, r in planners(world.obstacles, world.start, world.goal).items():
+        expected = "unreachable" if name == "enclosed" else "reached"
+        assert r.status == expected, (label, r.status)
+        assert r.steps < 20000
+        assert clearance(r.path, world.obstacles) >= SAFETY - TOL
+        assert r.modes.shape == (len(r.path) - 1,)
+        assert set(r.modes) <= {"motion-to-goal", "boundary-following"}
+        assert np.all(r.modes[r.switches] != r.modes[r.switches - 1])
+        if name == "enclosed":  # it went round the ring once at least, and stayed outside
+            ring = union_of(world.obstacles)
+            assert r.length > Polygon(ring.exterior).buffer(SAFETY).exterior.length * 0.99
+            assert not Polygon(ring.exterior).contains(Point(r.path[-1]))
+
+
+def test_empty_world_gives_the_straight_segment():
+    world = bug.empty_world()
+    for label, r in planners(world.obstacles, world.start, world.goal).items():
+        assert r.reached, label
+        assert r.length == pytest.approx(np.linalg.norm(world.goal - world.start), abs=1e-9)
+        seg = LineString([world.start, world.goal])
+        assert max(seg.distance(Point(p)) for p in r.path) < 1e-12
+        assert len(r.path) == int(np.ceil(r.length / 0.05)) + 1  # steps of 0.05, then the goal
+        assert set(r.modes) == {"motion-to-goal"} and len(r.switches) == 0
+
+
+def test_an_obstacle_beside_the_line_changes_nothing():
+    obstacles = [box(2.0, 4.0, 3.0, 5.0)]  # 0.55 above the segment (1, 2) -> (7, 6)
+    assert LineString([(1, 2), (7, 6)]).distance(Polygon(obstacles[0])) > SAFETY
+    for label, r in planners(obstacles, (1, 2), (7, 6)).items():
+        assert r.length == pytest.approx(np.hypot(6, 4), abs=1e-9), label
+
+
+def test_bug2_leaves_the_boundary_on_the_m_line_closer_to_the_goal():
+    world = bug.report_world()
+    r = bug.bug2(world.obstacles, world.start, world.goal)
+    mline = LineString([world.start, world.goal])
+    hits = [i for i in r.switches if r.modes[i] == "boundary-following"]
+    leaves = [i for i in r.switches if r.modes[i] == "motion-to-goal"]
+    assert len(hits) == len(leaves) >= 2
+    for i, j in zip(hits, leaves, strict=True):
+        assert mline.distance(Point(r.path[i])) < 1e-9  # hit on the m-line
+        assert mline.distance(Point(r.path[j])) < 1e-9  # left on the m-line
+        assert np.linalg.norm(r.path[j] - world.goal) < np.linalg.norm(r.path[i] - world.goal)
+
+
+def test_bug1_leaves_at_the_boundary_point_closest_to_the_goal():
+    world = bug.report_world()
+    r = bug.bug1(world.obstacles, world.start, world.goal)
+    hits = [i for i in r.switches if r.modes[i] == "boundary-following"]
+    leaves = [i for i in r.switches if r.modes[i] == "motion-to-goal"]
+    assert len(hits) == len(leaves) >= 2
+    for i, j in zip(hits, leaves, strict=True):
+        followed = r.path[i:j + 1]
+        d = np.linalg.norm(followed - world.goal, axis=1)
+        assert d[-1] <= d.min() + 1e-12
+        # once round the inflated ring, then back the shorter way: between 1 and 1.5 rings
+        walked = np.linalg.norm(np.diff(followed, axis=0), axis=1).sum()
+        inflated = union_of(world.obstacles).buffer(SAFETY, quad_segs=bug.QUAD_SEGS)
+        ring = min((p.exterior for p in inflated.geoms),
+                   key=lambda e: e.distance(Point(r.path[i])))
+        assert ring.length - 1e-6 <= walked <= 1.5 * ring.length + 1e-6
+
+
+def test_tactile_tangent_bug_heads_straight_for_the_goal():
+    world = bug.report_world()
+    r = bug.tangent_bug(world.obstacles, world.start, world.goal, sensor_range=0)
+    first = r.switches[0]
+    seg = LineString([world.start, world.goal])
+    assert max(seg.distance(Point(p)) for p in r.path[:first + 1]) < 1e-9
+
+
+def test_planners_are_deterministic():
+    world = bug.report_world()
+    for f in (bug.bug1, bug.bug2, bug.tangent_bug):
+        a = f(world.obstacles, world.start, world.goal)
+        b = f(world.obstacles, world.start, world.goal)
+        assert np.array_equal(a.path, b.path) and np.array_equal(a.modes, b.modes)
+
+
+def test_step_limit_is_reported():
+    world = bug.report_world()
+    r = bug.tangent_bug(world.obstacles, world.start, world.goal, max_steps=10)
+    assert r.status == "step limit" and not r.reached and r.steps == 10
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+SQUARE = [box(3, 3, 4, 4)]
+
+
+@pytest.mark.parametrize("f", [bug.bug1, bug.bug2, bug.tangent_bug])
+def test_bad_input_names_the_argument(f):
+    with pytest.raises(ValueError, match="step"):
+        f(SQUARE, (1, 1), (6, 6), step=0)
+    with pytest.raises(ValueError, match="step"):
+        f(SQUARE, (1, 1), (6, 6), step=-0.1)
+    with pytest.raises(ValueError, match="safety"):
+        f(SQUARE, (1, 1), (6, 6), safety=0)
+    with pytest.raises(ValueError, match="max_steps"):
+        f(SQUARE, (1, 1), (6, 6), max_steps=0)
+    with pytest.raises(ValueError, match="start"):
+        f(SQUARE, (3.5, 3.5), (6, 6))  # inside
+    with pytest.raises(ValueError, match="start"):
+        f(SQUARE, (2.95, 3.5), (6, 6))  # within the safety distance
+    with pytest.raises(ValueError, match="goal"):
+        f(SQUARE, (1, 1), (4.05, 4.05))
+    with pytest.raises(ValueError, match="goal"):
+        f(SQUARE, (1, 1), (6, np.nan))
+    with pytest.raises(ValueError, match=r"obstacles\[0\]"):
+        f([[(0, 0), (1, 1)]], (5, 5), (6, 6))  # too few vertices
+    with pytest.raises(ValueError, match=r"obstacles\[1\]"):
+        f([SQUARE[0], [(0, 0), (1, 0), (2, 0)]], (5, 5), (6, 6))  # zero area
+    with pytest.raises(ValueError, match=r"obstacles\[0\]"):
+        f([[(0, 0), (1, 1), (1, 0), (0, 1)]], (5, 5), (6, 6))  # a bow tie
+    with pytest.raises(ValueError, match=r"obstacles\[0\]"):
+        f([[(0, 0), (1, np.inf), (1, 0)]], (5, 5), (6, 6))
+    with pytest.raises(ValueError, match="obstacles"):
+        f(box(0, 0, 1, 1), (5, 5), (6, 6))  # one polygon, not a list of them
+
+
+def test_bad_sensor_input_names_the_argument():
+    with pytest.raises(ValueError, match="sensor_range"):
+        bug.tangent_bug(SQUARE, (1, 1), (6, 6), sensor_range=-1)
+    with pytest.raises(ValueError, match="sensor_range"):
+        bug.scan(SQUARE, (1, 1), sensor_range=np.nan)
+    with pytest.raises(ValueError, match="n_rays"):
+        bug.scan(SQUARE, (1, 1), n_rays=0)
+    with pytest.raises(ValueError, match="x"):
+        bug.scan(SQUARE, (1, 1, 1))
+    with pytest.raises(ValueError, match="jump"):
+        bug.endpoints((0, 0), [0.0, 1.0], [1.0, 1.0], jump=0)
+    with pytest.raises(ValueError, match="n"):
+        bug.random_obstacles((1, 2), (7, 6), -1, 0)
