@@ -11,6 +11,10 @@ parts:
     numbered: true
     chapters:
       - file: chapters/04_parallel_robot
+  - caption: "Part III: motion planning for a mobile robot"
+    numbered: true
+    chapters:
+      - file: chapters/05_tangent_bug
   - caption: Appendix
     chapters:
       - file: appendix/errata

@@ -277,6 +277,18 @@ def _cast(edges, x, angles, sensor_range, with_edges=False):
     if len(edges) == 0:
         none = np.full(shape, np.inf)
         return (none, np.full(shape, -1)) if with_edges else none
+    if np.isfinite(sensor_range) and x.ndim == 1:
+        # edges wholly beyond the range cannot be seen: drop them before the (n, E) work
+        a, e = edges[:, 0], edges[:, 1] - edges[:, 0]
+        along = np.clip(np.sum((x - a) * e, axis=1) / np.sum(e * e, axis=1), 0.0, 1.0)
+        near = np.flatnonzero(np.linalg.norm(a + along[:, None] * e - x, axis=1)
+                              <= sensor_range + 1e-12)
+        if len(near) < len(edges):
+            ranges, which = _cast(edges[near], x, angles, np.inf, with_edges=True)
+            seen = ranges <= sensor_range
+            ranges = np.where(seen, ranges, np.inf)
+            which = np.where(seen, near[np.maximum(which, 0)], -1) if len(near) else which
+            return (ranges, which) if with_edges else ranges
     a = edges[:, 0]  # (E, 2)
     e = edges[:, 1] - a
     w = a - x[..., None, :]  # (..., E, 2)
@@ -507,6 +519,17 @@ class _Geometry:
         return pts[inside]
 
 
+def safety_rings(obstacles, safety):
+    """The boundary rings of the obstacles grown by ``safety``: the curves boundary following
+    walks, each a closed ``(m, 2)`` array (first point repeated last).
+
+    >>> [r.shape[1] for r in safety_rings([[(0, 0), (1, 0), (0, 1)]], 0.1)]
+    [2]
+    """
+    geo = _Geometry(check_obstacles(obstacles), _positive(safety, "safety"))
+    return [ring.coords.copy() for ring in geo.rings]
+
+
 def _setup(obstacles, start, goal, step, safety, max_steps):
     obstacles = check_obstacles(obstacles)
     start, goal = _point(start, "start"), _point(goal, "goal")
@@ -556,6 +579,14 @@ class BugResult:
     def length(self):
         """Length of the path, in world units."""
         return float(np.linalg.norm(np.diff(self.path, axis=0), axis=1).sum())
+
+    @property
+    def turning(self):
+        """Total turning of the path [rad]: the sum of the absolute heading changes between
+        consecutive segments, a measure of how smooth it is (0 for a straight line)."""
+        d = np.diff(self.path, axis=0)
+        heading = np.arctan2(d[:, 1], d[:, 0])
+        return float(np.abs(np.angle(np.exp(1j * np.diff(heading)))).sum())
 
     @property
     def switches(self):

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.animation import FuncAnimation
 
-from lib import lynxmotion, parallel
+from lib import bug, lynxmotion, parallel
 
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
 ARM_COLOUR = "0.25"
@@ -505,3 +505,115 @@ def animate_parallel(robot, poses, mode=(0, 0, 0), *, interval=120, figsize=(4.8
 
     fig.tight_layout()
     return FuncAnimation(fig, step, frames=len(poses), interval=interval, blit=False)
+
+
+# ---------------------------------------------------------------- bug worlds
+MODE_COLOURS = {bug.MOTION_TO_GOAL: "tab:blue", bug.BOUNDARY_FOLLOWING: "tab:orange"}
+OBSTACLE_COLOUR = "0.6"
+
+
+def draw_world(ax, world, *, safety=None, mline=True, margin=0.6):
+    """The obstacles (grey), start (green circle), goal (red star) and the m-line (dashed).
+
+    With ``safety`` the boundary of the grown obstacles is drawn as a thin dotted line.
+    """
+    for vertices in world.obstacles:
+        ax.fill(*np.asarray(vertices).T, facecolor=OBSTACLE_COLOUR, edgecolor="0.3", lw=0.8)
+    if safety:
+        for ring in bug.safety_rings(world.obstacles, safety):
+            ax.plot(*ring.T, color="0.35", lw=0.6, ls=":")
+    if mline:
+        ax.plot(*np.stack([world.start, world.goal]).T, color="0.5", lw=0.8, ls="--")
+    ax.plot(*world.start, "o", color="tab:green", ms=7, zorder=6)
+    ax.plot(*world.goal, "*", color="tab:red", ms=12, zorder=6)
+    points = np.vstack([world.start, world.goal, *world.obstacles])
+    lo, hi = points.min(axis=0) - margin, points.max(axis=0) + margin
+    ax.set(aspect="equal", xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]))
+
+
+def draw_scan(ax, x, angles, ranges, *, sensor_range=np.inf, endpoints=None, every=1):
+    """One scan from ``x``: rays to their hits (and to the range circle where they see
+    nothing), the hits, the endpoints O_i of the intervals (diamonds) and the range circle."""
+    x = np.asarray(x, dtype=float)
+    directions = np.column_stack([np.cos(angles), np.sin(angles)])
+    hit = np.isfinite(ranges)
+    reach = np.where(hit, ranges, sensor_range if np.isfinite(sensor_range) else 0.0)
+    ends = x + reach[:, None] * directions
+    rays = [np.stack([x, e]) for e in ends[::every]]
+    from matplotlib.collections import LineCollection
+
+    ax.add_collection(LineCollection(rays, colors="tab:cyan", linewidths=0.4, alpha=0.5))
+    ax.plot(*ends[hit].T, ".", color="tab:purple", ms=2.5)
+    if np.isfinite(sensor_range) and sensor_range > 0:
+        t = np.linspace(0, 2 * np.pi, 120)
+        ax.plot(x[0] + sensor_range * np.cos(t), x[1] + sensor_range * np.sin(t),
+                color="tab:cyan", lw=0.8)
+    if endpoints is not None and len(endpoints):
+        ax.plot(*np.asarray(endpoints).T, "D", color="k", mfc="yellow", ms=6, zorder=7)
+    ax.plot(*x, "o", color="k", ms=5, zorder=7)
+
+
+def draw_path(ax, result, *, lw=1.8, switches=True, label=None):
+    """A planner's path, each segment coloured by its mode, the mode switches as black dots."""
+    from matplotlib.collections import LineCollection
+
+    segments = np.stack([result.path[:-1], result.path[1:]], axis=1)
+    colours = [MODE_COLOURS[m] for m in result.modes]
+    ax.add_collection(LineCollection(segments, colors=colours, linewidths=lw, label=label))
+    if switches and len(result.switches):
+        ax.plot(*result.path[result.switches].T, "o", color="k", ms=3.5, zorder=6)
+
+
+def mode_legend(ax, **kwargs):
+    """A legend for the mode colours and the switch markers."""
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=c, lw=2, label=m) for m, c in MODE_COLOURS.items()]
+    handles.append(Line2D([], [], marker="o", color="k", ls="", ms=4, label="mode switch"))
+    ax.legend(handles=handles, fontsize=8, **kwargs)
+
+
+def paths_grid_figure(world, results, rows, cols, *, safety=None, figsize=None):
+    """Runs on one world in a grid of panels: ``results[(row, col)]`` is a ``BugResult``,
+    ``rows`` and ``cols`` the labels; each panel is titled with status, length and steps."""
+    fig, axes = plt.subplots(len(rows), len(cols), figsize=figsize or (3.0 * len(cols),
+                                                                       2.6 * len(rows)),
+                             sharex=True, sharey=True, layout="constrained", squeeze=False)
+    for i, row in enumerate(rows):
+        for j, col in enumerate(cols):
+            ax = axes[i, j]
+            draw_world(ax, world, safety=safety)
+            r = results[(row, col)]
+            draw_path(ax, r, lw=1.4)
+            ax.set_title(f"{row}, {col}\n{r.status}: {r.length:.2f} in {r.steps} steps",
+                         fontsize=8)
+            ax.tick_params(labelsize=7)
+    mode_legend(axes[0, 0], loc="upper left")
+    return fig
+
+
+def animate_bug(world, result, *, sensor_range=np.inf, n_rays=90, frames=30, interval=180,
+                figsize=(5.0, 4.2), dpi=72):
+    """Animate a Tangent Bug run: the path so far coloured by mode, and the scan, with its
+    endpoints, from the current position. ``frames`` positions evenly along the path."""
+    fig, ax = plt.subplots(figsize=figsize, dpi=dpi)
+    picks = np.unique(np.linspace(0, len(result.path) - 1, frames).round().astype(int))
+
+    def step(k):
+        ax.clear()
+        draw_world(ax, world)
+        i = picks[k]
+        x = result.path[i]
+        angles, ranges = bug.scan(world.obstacles, x, n_rays=n_rays, sensor_range=sensor_range)
+        pts, _ = bug.endpoints(x, angles, ranges, obstacles=world.obstacles)
+        draw_scan(ax, x, angles, ranges, sensor_range=sensor_range, endpoints=pts)
+        if i > 0:
+            partial = bug.BugResult(result.path[: i + 1], result.modes[:i], result.status, i)
+            draw_path(ax, partial)
+        mode = result.modes[min(i, len(result.modes) - 1)]
+        ax.set_title(f"point {i} of {len(result.path) - 1}: {mode}", fontsize=9,
+                     color=MODE_COLOURS[mode])
+        return []
+
+    fig.tight_layout()
+    return FuncAnimation(fig, step, frames=len(picks), interval=interval, blit=False)

@@ -9,7 +9,7 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 import numpy as np
 
-from lib import lynxmotion, parallel, plotting, trajectory
+from lib import bug, lynxmotion, parallel, plotting, trajectory
 
 # room for the description on the left and the value read out on the right
 SLIDER_STYLE = {"description_width": "90px"}
@@ -159,6 +159,53 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
             angles = np.degrees(robot.mode_angles(theta, mode))
             ax.set_title("theta = (" + ", ".join(f"{a:.1f}" for a in angles) + ") deg",
                          fontsize=10)
+        plt.show()
+
+    out = w.interactive_output(show, controls)
+    return w.VBox([w.VBox(list(controls.values())), out])
+
+
+RANGES = ("0", "0.25", "0.5", "0.75", "1", "1.5", "2", "3", "inf")
+
+
+def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"):
+    """Menus for the world and the planner and sliders for the sensing range and the step;
+    every change re-runs the planner and redraws its path, coloured by mode.
+
+    Returns the ``ipywidgets.VBox`` to display.
+    """
+    if world not in bug.WORLDS:
+        raise ValueError(f"world must be one of {sorted(bug.WORLDS)}, got {world!r}")
+    if sensor_range not in RANGES:
+        raise ValueError(f"sensor_range must be one of {RANGES}, got {sensor_range!r}")
+    planners = {"Tangent Bug": bug.tangent_bug, "Bug1": bug.bug1, "Bug2": bug.bug2}
+    if planner not in planners:
+        raise ValueError(f"planner must be one of {sorted(planners)}, got {planner!r}")
+    make = {"style": SLIDER_STYLE, "layout": w.Layout(**SLIDER_LAYOUT),
+            "continuous_update": False}
+    controls = {
+        "world": w.Dropdown(options=list(bug.WORLDS), value=world, description="world",
+                            style=SLIDER_STYLE),
+        "planner": w.Dropdown(options=list(planners), value=planner, description="planner",
+                              style=SLIDER_STYLE),
+        "sensor_range": w.SelectionSlider(options=RANGES, value=sensor_range,
+                                          description="range R", **make),
+        "step": w.FloatSlider(value=step, min=0.02, max=0.2, step=0.01, readout_format=".2f",
+                              description="step", **make),
+    }
+
+    def show(world, planner, sensor_range, step):
+        scene = bug.WORLDS[world]()
+        kwargs = {"step": step}
+        if planner == "Tangent Bug":
+            kwargs["sensor_range"] = float(sensor_range)
+        result = planners[planner](scene.obstacles, scene.start, scene.goal, **kwargs)
+        fig, ax = plt.subplots(figsize=(5.4, 4.2))
+        plotting.draw_world(ax, scene, safety=0.1)
+        plotting.draw_path(ax, result)
+        plotting.mode_legend(ax, loc="lower right")
+        ax.set_title(f"{planner}: {result.status}, length {result.length:.2f} in "
+                     f"{result.steps} steps", fontsize=10)
         plt.show()
 
     out = w.interactive_output(show, controls)

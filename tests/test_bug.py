@@ -368,3 +368,31 @@ def test_bad_sensor_input_names_the_argument():
         bug.endpoints((0, 0), [0.0, 1.0], [1.0, 1.0], jump=0)
     with pytest.raises(ValueError, match="n"):
         bug.random_obstacles((1, 2), (7, 6), -1, 0)
+
+
+def test_turning_and_safety_rings_known_answers():
+    square = bug.BugResult(np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0.5]], float),
+                           np.array([bug.MOTION_TO_GOAL] * 4), "reached", 4)
+    assert np.isclose(square.turning, 3 * np.pi / 2)  # three left turns of 90 deg
+    assert np.isclose(square.length, 3.5)
+    rings = bug.safety_rings([[(0, 0), (1, 0), (1, 1), (0, 1)]], 0.2)
+    assert len(rings) == 1
+    # a unit square grown by 0.2: every ring point 0.2 from the square, up to the chords
+    from shapely.geometry import Point, Polygon
+    sq = Polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+    d = np.array([sq.distance(Point(p)) for p in rings[0]])
+    assert np.all(np.abs(d - 0.2) <= bug.clearance_tolerance(0.2) + 1e-12)
+
+
+def test_scan_with_a_finite_range_equals_the_unpruned_batch():
+    # a single position drops edges beyond the range before casting; a batch casts against
+    # every edge: both must give the same ranges, bit for bit
+    world = bug.report_world()
+    rng = np.random.default_rng(21)
+    xs = rng.uniform([0, 1], [8, 7], (60, 2))
+    for R in (0.3, 1.0, 2.5):
+        _, batch = bug.scan(world.obstacles, xs, n_rays=180, sensor_range=R)
+        single = np.array([bug.scan(world.obstacles, x, n_rays=180, sensor_range=R)[1]
+                           for x in xs])
+        assert np.array_equal(batch, single)
+        assert np.isfinite(single).any() and not np.isfinite(single).all()

@@ -1,11 +1,12 @@
 import re
 
+import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from lib import lynxmotion, parallel, plotting, widgets
+from lib import bug, lynxmotion, parallel, plotting, widgets
 
 
 def test_draw_arm_puts_the_links_through_the_frame_origins():
@@ -88,4 +89,36 @@ def test_parallel_animation_moves_the_legs_and_panel_names_unreachable_legs():
     x, y, alpha, mode = panel.children[0].children
     assert (x.value, y.value, alpha.value, mode.value) == (250, 145, 0, "+++")
     assert len(mode.options) == 8
+    plt.close("all")
+
+
+def test_draw_path_colours_each_segment_by_its_mode_and_marks_switches():
+    world = bug.trap_world()
+    result = bug.tangent_bug(world.obstacles, world.start, world.goal, sensor_range=1.0)
+    fig, ax = plt.subplots()
+    plotting.draw_world(ax, world, safety=0.1)
+    plotting.draw_path(ax, result)
+    lines = ax.collections[-1]
+    assert len(lines.get_segments()) == len(result.modes)
+    colours = [tuple(c) for c in lines.get_colors()]
+    expected = [matplotlib.colors.to_rgba(plotting.MODE_COLOURS[m]) for m in result.modes]
+    assert colours == expected and len(set(colours)) == 2  # both modes occur in the trap
+    switch_marks = ax.lines[-1].get_xydata()
+    assert_allclose(switch_marks, result.path[result.switches])
+    plt.close(fig)
+
+
+def test_bug_animation_and_panel():
+    world = bug.report_world()
+    result = bug.tangent_bug(world.obstacles, world.start, world.goal, sensor_range=1.0)
+    html = plotting.animation_html(plotting.animate_bug(world, result, sensor_range=1.0,
+                                                        frames=4)).data
+    frames = re.findall(r'frames\[(\d+)\] = "(data:image/[a-z]+;base64,[^"]+)"', html)
+    assert len({image for _, image in frames}) == 4
+    with pytest.raises(ValueError, match="sensor_range"):
+        widgets.bug_panel(sensor_range="7")
+    panel = widgets.bug_panel(world="trap", planner="Bug2")
+    world_menu, planner, sensor_range, step = panel.children[0].children
+    assert (world_menu.value, planner.value, sensor_range.value, step.value) == (
+        "trap", "Bug2", "1", 0.05)
     plt.close("all")
