@@ -193,6 +193,9 @@ def animation_html(anim):
     """
     from IPython.display import HTML
 
+    # saving draws each frame for its image; the extra redraw the animation asks for after
+    # every frame is wasted work here (a third of the time), so it is switched off
+    anim._fig.canvas.draw_idle = lambda *args, **kwargs: None
     with plt.rc_context({"animation.frame_format": "jpeg"}):
         html = anim.to_jshtml()
     # the player links Font Awesome from a CDN; the book's theme already ships the icons
@@ -379,8 +382,8 @@ def draw_parallel(ax, robot, pose, mode=(0, 0, 0), *, labels=False, faded=False)
         centre = np.asarray(pose[:2])
         ax.plot(*centre, "k+", ms=9)
         for i, leg in enumerate(parallel.LEGS):
-            out = (B[i] - robot.centroid) / np.linalg.norm(B[i] - robot.centroid)
-            ax.annotate(f"$PB_{i + 1}$", B[i], xytext=24 * out, textcoords="offset points",
+            beside = [(-16, -12), (16, -12), (20, 4)][i]  # below the base, right of the top
+            ax.annotate(f"$PB_{i + 1}$", B[i], xytext=beside, textcoords="offset points",
                         ha="center", va="center")
             ax.annotate(f"$M_{i + 1}$", M[i], xytext=(6, 6), textcoords="offset points")
             ax.annotate(f"$PP_{i + 1}$", P[i], xytext=-14 * (P[i] - centre) / robot.r,
@@ -422,14 +425,15 @@ def parallel_modes_figure(robot, pose, *, title=None, figsize=(10.0, 5.4)):
     return fig
 
 
-def workspaces_figure(robot, workspaces, alphas, *, figsize=None):
+def workspaces_figure(robot, workspaces, alphas, *, cols=None, figsize=None):
     """Constant-orientation workspaces side by side (Fig 2.4), the base drawn in each.
 
     ``workspaces`` are :class:`lib.parallel.Workspace` objects for the orientations
-    ``alphas`` [rad]; each panel is titled with alpha and the area.
+    ``alphas`` [rad]; each panel is titled with alpha and the area. ``cols`` panels a row
+    (all in one row up to five).
     """
     n = len(workspaces)
-    cols = min(n, 4)
+    cols = cols or (n if n <= 5 else 4)
     rows = -(-n // cols)
     fig, axes = plt.subplots(rows, cols, figsize=figsize or (3.0 * cols, 3.0 * rows),
                              sharex=True, sharey=True, layout="constrained", squeeze=False)
