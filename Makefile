@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 NOTEBOOKS := $(wildcard book/chapters/*.ipynb)
 
-.PHONY: all book test test-browser lab clean venv
+.PHONY: all book test test-browser bench bench-quick lab clean venv
 
 all: test book
 
@@ -43,6 +43,14 @@ test-browser: $(STAMP)
 		echo "installing Debian's chromium (needs root)"; \
 		apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
 	$(BIN)/python tests/browser.py book/_build/html
+
+# Speed beside roboticstoolbox-python and the book's build and page costs; never a test.
+# bench builds the book once (a few minutes); bench-quick uses small inputs and no build.
+bench: $(STAMP)
+	$(BIN)/python tests/bench.py
+
+bench-quick: $(STAMP)
+	$(BIN)/python tests/bench.py --quick
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab book/chapters
