@@ -126,7 +126,6 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
     A pose out of reach draws the base alone and names the legs that cannot reach it.
     Returns the ``ipywidgets.VBox`` to display.
     """
-
     robot = robot or parallel.Planar3RRR()
     if not robot.reachable(*np.asarray(pose0[:2], float), np.radians(pose0[2])):
         raise ValueError(f"pose0 = {pose0} is out of reach of the robot")
