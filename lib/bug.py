@@ -801,6 +801,8 @@ def tangent_bug(obstacles, start, goal, *, step=0.05, sensor_range=np.inf, safet
     ``sensor_range=0`` is the tactile variant: the robot senses only its own contact with the
     safety boundary, moves straight to the goal, and leaves a boundary when it is closer to
     the goal than anywhere before on it and can step toward the goal.
+    A range at or just above ``safety`` is degenerate (the sensor then sees only grazing
+    points of the obstacle it follows): use 0 or a range clearly larger than ``safety``.
 
     Parameters
     ----------

@@ -124,6 +124,14 @@ class Planar3RRR:
             cos_d = (S**2 + e**2 - self.L**2) / (2 * S * e)
         return v, e, cos_d
 
+    def _angles(self, x, y, alpha):
+        """Both branches theta (..., 3, 2) = c +- d of every leg (eqs 2.7-2.13, corrected),
+        and each leg's e (..., 3); meaningful only where :meth:`_leg_ok` holds."""
+        v, e, cos_d = self._legs(x, y, alpha)
+        c = np.arctan2(v[..., 1], v[..., 0])  # eqs 2.7-2.10, "- R" inside leg B's x argument
+        d = np.arccos(np.clip(cos_d, -1.0, 1.0))
+        return np.stack([c + d, c - d], axis=-1), e
+
     def _leg_ok(self, e):
         S = np.asarray(self.S)
         return (e > 0) & (e >= np.abs(S - self.L)) & (e <= S + self.L)
@@ -153,14 +161,11 @@ class Planar3RRR:
         for value, name in ((x, "x"), (y, "y"), (alpha, "alpha")):
             if np.ndim(value) != 0:
                 raise ValueError(f"{name} must be one number (use reachable for arrays)")
-        v, e, cos_d = self._legs(x, y, alpha)
+        theta, e = self._angles(x, y, alpha)
         bad = ~self._leg_ok(e)
         if bad.any():
             legs = ", ".join(f"{LEGS[i]} (|PP PB| = {e[i]:.3f} mm)" for i in np.flatnonzero(bad))
             raise ValueError(f"pose ({x}, {y}, {alpha}) is out of reach of leg(s) {legs}")
-        c = np.arctan2(v[:, 1], v[:, 0])  # eqs 2.7-2.10, "- R" inside the x argument of leg B
-        d = np.arccos(np.clip(cos_d, -1.0, 1.0))
-        theta = np.stack([c + d, c - d], axis=-1)
         return theta, self.elbows(theta)
 
     def elbows(self, theta):
@@ -248,10 +253,8 @@ class Planar3RRR:
         X, Y = np.meshgrid(ws.x, ws.y)
         x, y = X[ws.mask], Y[ws.mask]
         a = np.full_like(x, float(alpha))
-        v, e, cos_d = self._legs(x, y, a)
-        c = np.arctan2(v[..., 1], v[..., 0])
-        d = np.arccos(np.clip(cos_d, -1.0, 1.0))
-        theta = c + np.where(np.array(mode) == 0, d, -d)
+        both, _ = self._angles(x, y, a)
+        theta = both[..., np.arange(3), list(mode)]  # one branch per leg
         A, B = self.jacobians(np.stack([x, y, a], axis=-1), theta)
         maps = []
         for det in (np.linalg.det(A), np.linalg.det(B)):

@@ -10,6 +10,7 @@ import re
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.animation import FuncAnimation
+from matplotlib.collections import LineCollection
 
 from lib import bug, lynxmotion, parallel
 
@@ -345,13 +346,9 @@ PLATFORM_COLOUR = "0.55"
 
 
 def _parallel_segments(robot, pose, mode):
-    """Base triangle, platform triangle and the three legs' joint points of one pose."""
-
-    mode = parallel._check_mode(mode)
-    theta, elbows = robot.ik(*pose)
-    M = elbows[np.arange(3), list(mode)]
-    P = robot.platform(*pose)
-    return theta[np.arange(3), list(mode)], M, P
+    """Active angles (3,), elbows (3, 2) and platform joints (3, 2) of one pose and mode."""
+    theta = robot.mode_angles(robot.ik(*pose)[0], mode)
+    return theta, robot.elbows(theta), robot.platform(*pose)
 
 
 def draw_parallel(ax, robot, pose, mode=(0, 0, 0), *, labels=False, faded=False):
@@ -361,7 +358,6 @@ def draw_parallel(ax, robot, pose, mode=(0, 0, 0), *, labels=False, faded=False)
     joints (squares), passive joints (circles) and the platform (grey). With ``labels`` the
     joints, link lengths, r and alpha are named as in Fig 2.1. Returns a dict of artists.
     """
-
     theta, M, P = _parallel_segments(robot, pose, mode)
     B = robot.base
     fade = 0.25 if faded else 1.0
@@ -408,7 +404,6 @@ def draw_parallel(ax, robot, pose, mode=(0, 0, 0), *, labels=False, faded=False)
 
 def parallel_modes_figure(robot, pose, *, title=None, figsize=(10.0, 5.4)):
     """The pose drawn in each of the eight working modes, one panel per mode (Fig 2.3)."""
-
     fig, axes = plt.subplots(2, 4, figsize=figsize, sharex=True, sharey=True,
                              layout="constrained")
     for ax, mode in zip(axes.flat, parallel.MODES, strict=True):
@@ -462,7 +457,6 @@ def singularity_figure(robot, alpha, *, resolution=2.0, figsize=(10.0, 5.6)):
     Blue and red are the two signs of the normalised det A (:meth:`singularity_map`); the
     workspace boundary is where det B = 0.
     """
-
     fig, axes = plt.subplots(2, 4, figsize=figsize, sharex=True, sharey=True,
                              layout="constrained")
     B = np.vstack([robot.base, robot.base[:1]])
@@ -544,8 +538,6 @@ def draw_scan(ax, x, angles, ranges, *, sensor_range=np.inf, endpoints=None, eve
     reach = np.where(hit, ranges, sensor_range if np.isfinite(sensor_range) else 0.0)
     ends = x + reach[:, None] * directions
     rays = [np.stack([x, e]) for e in ends[::every]]
-    from matplotlib.collections import LineCollection
-
     ax.add_collection(LineCollection(rays, colors="tab:cyan", linewidths=0.4, alpha=0.5))
     ax.plot(*ends[hit].T, ".", color="tab:purple", ms=2.5)
     if np.isfinite(sensor_range) and sensor_range > 0:
@@ -559,8 +551,6 @@ def draw_scan(ax, x, angles, ranges, *, sensor_range=np.inf, endpoints=None, eve
 
 def draw_path(ax, result, *, lw=1.8, switches=True, label=None):
     """A planner's path, each segment coloured by its mode, the mode switches as black dots."""
-    from matplotlib.collections import LineCollection
-
     segments = np.stack([result.path[:-1], result.path[1:]], axis=1)
     colours = [MODE_COLOURS[m] for m in result.modes]
     ax.add_collection(LineCollection(segments, colors=colours, linewidths=lw, label=label))
