@@ -13,11 +13,11 @@ repos:
         types_or: [python, jupyter]
         files: ^(lib|tests|book)/
       - id: ruff-format
-        name: ruff format --check (the Python files of lib, tests, book/_ext)
+        name: ruff format --check (lib, tests, book/_ext and the chapters' notebooks)
         entry: .venv/bin/ruff format --check --force-exclude
         language: system
-        types: [python]
-        files: ^(lib|tests|book/_ext)/
+        types_or: [python, jupyter]
+        files: ^(lib|tests|book/_ext|book/chapters)/
       - id: nbstripout
         name: nbstripout --keep-count --verify (notebooks stored stripped)
         entry: .venv/bin/nbstripout --keep-count --verify

@@ -266,11 +266,12 @@ def test_every_hook_is_local_and_runs_a_tool_of_the_venv():
     assert "additional_dependencies" not in str(by_id)
 
 
-def test_the_format_hook_leaves_the_notebooks_alone():
+def test_the_format_hook_checks_the_chapters_too():
     hook = hooks()[0]["ruff-format"]
-    assert hook["types"] == ["python"]
-    assert not re.match(hook["files"], "book/chapters/01_forward_kinematics.ipynb")
+    assert hook["types_or"] == ["python", "jupyter"]
+    assert re.match(hook["files"], "book/chapters/01_forward_kinematics.ipynb")
     assert re.match(hook["files"], "book/_ext/print_edition.py")
+    assert not re.match(hook["files"], "book/intro.md")
 
 
 def entry(hook_id):
