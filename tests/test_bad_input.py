@@ -1,9 +1,9 @@
 """Bad input, for every public callable of lib, found by introspection.
 
 Every public function, every public class that takes input (its constructor) and every public
-method of lib's math modules (lib.* but the drawing rooms lib.plotting and lib.widgets, which
-this file does not cover) is called with valid arguments in which one argument at a time is
-replaced by a bad value: fixed ones (NaN, inf, None, text, complex, huge and tiny floats, huge
+method of lib's math modules (lib.* but the drawing rooms lib.plotting and lib.widgets and the
+notebooks' tables lib.tables, which this file does not cover) is called with valid arguments
+in which one argument at a time is replaced by a bad value: fixed ones (NaN, inf, None, text, complex, huge and tiny floats, huge
 Python integers, wrong shapes, empty arrays) and generated ones (hypothesis). The answer must
 be a result, or a ``ValueError`` / ``TypeError`` whose message starts with the argument's
 name; no other exception (OverflowError, IndexError, AttributeError, ZeroDivisionError,
@@ -36,8 +36,9 @@ from shapely.errors import GEOSException
 import lib
 from lib import arm_paths, bug, lynxmotion, obstacles, parallel
 
-#: the drawing and panel rooms: out of this test's scope
-DRAWING = {"lib.plotting", "lib.widgets"}
+#: the drawing and panel rooms, and the tables a notebook shows (cells it has formatted
+#: itself, checked in tests/test_tables.py): out of this test's scope
+DRAWING = {"lib.plotting", "lib.widgets", "lib.tables"}
 
 #: the classes lib returns as answers (read-only records); their constructors are not entry
 #: points, but their public methods are, on an instance made by RECORD_INSTANCES
