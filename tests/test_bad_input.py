@@ -3,8 +3,9 @@
 Every public function, every public class that takes input (its constructor) and every public
 method of lib's math modules (lib.* but the drawing rooms lib.plotting and lib.widgets and the
 notebooks' tables lib.tables, which this file does not cover) is called with valid arguments
-in which one argument at a time is replaced by a bad value: fixed ones (NaN, inf, None, text, complex, huge and tiny floats, huge
-Python integers, wrong shapes, empty arrays) and generated ones (hypothesis). The answer must
+in which one argument at a time is replaced by a bad value: fixed ones (NaN, inf, None, text,
+complex, huge and tiny floats, huge Python integers, wrong shapes, empty arrays) and generated
+ones (hypothesis). The answer must
 be a result, or a ``ValueError`` / ``TypeError`` whose message starts with the argument's
 name; no other exception (OverflowError, IndexError, AttributeError, ZeroDivisionError,
 LinAlgError, GEOSException, ...) and no warning escapes, and a finite value never turns into a
