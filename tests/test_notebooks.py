@@ -29,7 +29,13 @@ def test_chapter_has_stored_golden_cells(path):
     for cell in golden:
         assert tags(cell) >= GOLDEN_TAGS, f"golden cell needs both tags: {cell.source}"
         assert cell.execution_count is not None, f"golden cell has no count: {cell.source}"
-        text = [o for o in cell.outputs if o.output_type in ("stream", "execute_result")]
+        # printed text, or a table glued as Markdown (nbval compares its text/markdown)
+        text = [
+            o
+            for o in cell.outputs
+            if o.output_type in ("stream", "execute_result")
+            or (o.output_type == "display_data" and "text/markdown" in o.data)
+        ]
         assert text, f"golden cell has no stored text output: {cell.source}"
 
 
