@@ -561,3 +561,311 @@ def _rotation_0_4(q1, psi):
     # R_z(q1) R_x(90 deg) R_z(psi): joints 2-4 are parallel, so only their sum matters
     c1, s1, cp, sp = np.cos(q1), np.sin(q1), np.cos(psi), np.sin(psi)
     return np.array([[c1 * cp, -c1 * sp, s1], [s1 * cp, -s1 * sp, -c1], [sp, cp, 0.0]])
+
+
+# --------------------------------------------------------------------------------------------
+# Why a target is or is not reached
+# --------------------------------------------------------------------------------------------
+
+#: the two waist families of :data:`IK_BRANCHES`, as the explanations name them
+FAMILIES = ("forward", "back")
+
+
+def pitch_arcs(positions):
+    """The pitches at which each gripper point has an IK solution (joint limits aside).
+
+    As the pitch ``psi`` turns, the wrist point of a family circles the gripper point at the
+    distance ``d5`` in the arm's plane, so its squared distance from the shoulder is
+    ``D^2 + d5^2 + 2 d5 D sin(psi - beta)`` with ``D`` the gripper point's distance from the
+    shoulder and ``beta = atan2(p_z - d1, w)`` (``w = +-sqrt(p_x^2 + p_y^2)``, the family).
+    The family reaches where that distance lies within ``[|a3 - a4|, a3 + a4]``: at most two
+    arcs of pitch per family. (:func:`ik_batch` counts a wrist within :data:`EDGE_TOL` of
+    that span as on it, so the ends of an arc are solved despite rounding.)
+
+    Parameters
+    ----------
+    positions : array_like, shape (..., 3)
+        Gripper points ``p`` [m] in the base frame.
+
+    Returns
+    -------
+    PitchArcs
+        ``arcs`` (..., 4, 2): closed arcs ``[start, end]`` [rad], the forward family's two,
+        then the back family's (the order of :data:`FAMILIES`); ``start`` lies in (-pi, pi],
+        ``end - start`` in [0, 2 pi] (an arc may pass through pi); an arc that does not exist
+        is NaN, and ``ok`` (..., 4) says which exist. A pitch ``psi`` lies on an arc when
+        ``(psi - start) mod 2 pi <= end - start`` (:meth:`PitchArcs.contains`); :func:`ik`
+        returns a solution exactly at the pitches on some arc.
+
+    Raises
+    ------
+    ValueError
+        If ``positions`` does not end in a dimension of 3 or holds NaN or inf.
+    """
+    p = finite_array(positions, "positions", last=3)
+    rho = np.hypot(p[..., 0], p[..., 1])
+    h = p[..., 2] - D1
+    dist = np.hypot(rho, h)
+    longest, shortest = A3 + A4, abs(A3 - A4)
+    at_shoulder = dist == 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.where(at_shoulder, 1.0, 2 * D5 * dist)
+        base = dist**2 + D5**2
+        s_hi = np.where(
+            at_shoulder, np.where(D5 <= longest, np.inf, -np.inf), (longest**2 - base) / scale
+        )
+        s_lo = np.where(
+            at_shoulder, np.where(D5 >= shortest, -np.inf, np.inf), (shortest**2 - base) / scale
+        )
+    out = np.full(p.shape[:-1] + (4, 2), np.nan)
+    hi_on, lo_on = s_hi < 1, s_lo > -1
+    none = (s_hi < -1) | (s_lo > 1) | (s_lo > s_hi)
+    big_a = np.arcsin(np.clip(s_hi, -1, 1))
+    big_b = np.arcsin(np.clip(s_lo, -1, 1))
+    # arcs in t = psi - beta: both bounds [B, A] and [pi - A, pi - B]; the upper bound alone
+    # [-pi - A, A]; the lower alone [B, pi - B]; neither, the whole turn
+    first_start = np.select([hi_on & lo_on, hi_on, lo_on], [big_b, -np.pi - big_a, big_b], -np.pi)
+    first_end = np.select([hi_on & lo_on, hi_on, lo_on], [big_a, big_a, np.pi - big_b], np.pi)
+    both = hi_on & lo_on & ~none
+    for f, w in enumerate((rho, -rho)):
+        beta = np.arctan2(h, w)
+        for k, (start, end, exists) in enumerate(
+            (
+                (first_start, first_end, ~none),
+                (np.pi - big_a, np.pi - big_b, both),
+            )
+        ):
+            lo = dh.wrap(start + beta)
+            out[..., 2 * f + k, 0] = np.where(exists, lo, np.nan)
+            out[..., 2 * f + k, 1] = np.where(exists, lo + (end - start), np.nan)
+    return PitchArcs(out, ~np.isnan(out[..., 0]))
+
+
+def _on_arcs(arcs, psi):
+    """(...) bool: whether pitch ``psi`` (...) lies on one of ``arcs`` (..., k, 2)."""
+    with np.errstate(invalid="ignore"):
+        offset = np.mod(psi[..., None] - arcs[..., 0], 2 * np.pi)
+        return np.any(offset <= arcs[..., 1] - arcs[..., 0] + 1e-12, axis=-1)
+
+
+@dataclass(frozen=True, eq=False)
+class PitchArcs:
+    """The answer of :func:`pitch_arcs`: ``arcs`` (..., 4, 2) [rad], NaN where ``ok``
+    (..., 4) is False; both read-only."""
+
+    arcs: np.ndarray
+    ok: np.ndarray
+
+    def __post_init__(self):
+        object.__setattr__(self, "arcs", frozen(self.arcs))
+        object.__setattr__(self, "ok", frozen(self.ok))
+
+    def contains(self, pitch):
+        """(...) bool: whether each point's pitch ``pitch`` [rad] (a scalar or (...)) lies
+        on one of its arcs, i.e. whether :func:`ik` solves it. Raises ``ValueError`` if
+        ``pitch`` is not finite or does not broadcast to the points."""
+        psi = finite_array(pitch, "pitch")
+        shape = self.ok.shape[:-1]
+        try:
+            psi = np.broadcast_to(psi, shape)
+        except ValueError:
+            raise ValueError(
+                f"pitch must be a scalar or have shape {shape}, got {psi.shape}"
+            ) from None
+        return _on_arcs(self.arcs, psi)
+
+
+def merge_arcs(arcs):
+    """The union of arcs of pitch, as disjoint arcs in increasing order of their start.
+
+    Parameters
+    ----------
+    arcs : array_like, shape (k, 2)
+        Arcs ``[start, end]`` [rad], as in :attr:`PitchArcs.arcs` of one point (NaN rows are
+        skipped).
+
+    Returns
+    -------
+    ndarray, shape (m, 2)
+        Disjoint arcs, ``start`` in (-pi, pi]; the whole turn is ``[[-pi, pi]]``.
+
+    Raises
+    ------
+    ValueError
+        If ``arcs`` is not (k, 2), or an arc runs backward or more than a whole turn.
+    """
+    arcs = finite_array(arcs, "arcs", last=2, allow_nan=True)
+    if arcs.ndim != 2:
+        raise ValueError(f"arcs must have shape (k, 2), got shape {arcs.shape}")
+    arcs = arcs[~np.isnan(arcs).any(axis=1)]
+    length = arcs[:, 1] - arcs[:, 0]
+    if np.any(length < 0) or np.any(length > 2 * np.pi + 1e-9):
+        raise ValueError(
+            "arcs must each run forward by at most a whole turn (0 <= end - start <= 2 pi)"
+        )
+    if np.any(length >= 2 * np.pi - 1e-12):
+        return np.array([[-np.pi, np.pi]])
+    start = dh.wrap(arcs[:, 0])
+    order = np.argsort(start, kind="stable")
+    merged = []
+    for s, e in zip(start[order], (start + length)[order], strict=True):
+        if merged and s <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], e)
+        else:
+            merged.append([s, e])
+    # an arc through pi may reach round to the first ones
+    while len(merged) > 1 and merged[-1][1] >= merged[0][0] + 2 * np.pi:
+        first = merged.pop(0)
+        merged[-1][1] = max(merged[-1][1], first[1] + 2 * np.pi)
+    if merged and merged[-1][1] - merged[-1][0] >= 2 * np.pi - 1e-12:
+        return np.array([[-np.pi, np.pi]])
+    return np.array(merged, dtype=float).reshape(-1, 2)
+
+
+@dataclass(frozen=True, eq=False)
+class IKExplanation:
+    """The answer of :func:`ik_explain`: the IK solutions of one target and why there are
+    no more.
+
+    ``reason`` is ``"reached"`` (a solution within :data:`LIMITS`), ``"limits"`` (solutions,
+    every one outside a joint limit) or ``"reach"`` (no solution: each family's wrist point
+    lies beyond the links' reach). ``q`` (k, 5) [rad] and ``branches`` (k,) are the solutions
+    as :func:`ik` orders them, ``outside`` (k, 5) bool marks each joint outside its range;
+    ``wrist`` (2, 3) [m] is the wrist centre of each family of :data:`FAMILIES` in the base
+    frame, ``wrist_distance`` (2,) [m] its distance from the shoulder (0, 0, d1), ``reach``
+    the links' span ``(|a3 - a4|, a3 + a4)``; ``arcs`` (m, 2) [rad] are the pitches at which
+    the point has a solution (:func:`merge_arcs` of :func:`pitch_arcs`' arcs), ``nearest_pitch``
+    [rad] the one of them nearest the pitch asked for (NaN when the point has none).
+    """
+
+    position: np.ndarray
+    pitch: float
+    q: np.ndarray
+    branches: tuple
+    outside: np.ndarray
+    wrist: np.ndarray
+    wrist_distance: np.ndarray
+    reach: tuple
+    arcs: np.ndarray
+    nearest_pitch: float
+
+    def __post_init__(self):
+        for name in ("position", "q", "outside", "wrist", "wrist_distance", "arcs"):
+            object.__setattr__(self, name, frozen(getattr(self, name)))
+
+    @property
+    def reason(self):
+        """``"reached"``, ``"limits"`` or ``"reach"``."""
+        if not len(self.q):
+            return "reach"
+        return "limits" if self.outside.any(axis=1).all() else "reached"
+
+    @property
+    def lines(self):
+        """The explanation in short lines of text (degrees and metres), for a figure."""
+        deg = np.degrees
+        if self.reason == "reach":
+            far = " and ".join(
+                f"{d:.3f} m ({name})" for d, name in zip(self.wrist_distance, FAMILIES, strict=True)
+            )
+            lo, hi = self.reach
+            span = f"{hi:.3f} m" if lo == 0 else f"{lo:.3f} to {hi:.3f} m"
+            out = [
+                f"out of reach: wrist centre {far} from the shoulder;",
+                f"the links reach {span}",
+            ]
+            if np.isnan(self.nearest_pitch):
+                out.append("no pitch reaches this point")
+            else:
+                out.append(
+                    f"nearest pitch that reaches it: {deg(self.nearest_pitch):.0f} deg"
+                    f" (of {format_arcs(self.arcs)})"
+                )
+            return out
+        if self.reason == "limits":
+            out = ["every solution breaks a joint limit:"]
+            for branch, q, bad in zip(self.branches, self.q, self.outside, strict=True):
+                joints = ", ".join(
+                    f"q{j + 1} = {deg(q[j]):.0f} deg (range {deg(LIMITS[j, 0]):.0f}"
+                    f" to {deg(LIMITS[j, 1]):.0f})"
+                    for j in np.flatnonzero(bad)
+                )
+                out.append(f"{branch}: {joints}")
+            return out
+        return []
+
+
+def format_arcs(arcs):
+    """Arcs of pitch (m, 2) [rad] as text in whole degrees: ``"-120 to 30 deg"``, arcs
+    through 180 deg written with their end turned back (``"150 to -150 deg via 180"``).
+    """
+    arcs = finite_array(arcs, "arcs", last=2)
+    if arcs.ndim != 2:
+        raise ValueError(f"arcs must have shape (k, 2), got shape {arcs.shape}")
+    if len(arcs) == 1 and arcs[0, 1] - arcs[0, 0] >= 2 * np.pi - 1e-12:
+        return "every pitch"
+    parts = []
+    for s, e in np.degrees(arcs):
+        if e > 180:
+            parts.append(f"{s:.0f} to {e - 360:.0f} deg via 180")
+        else:
+            parts.append(f"{s:.0f} to {e:.0f} deg")
+    return "; ".join(parts) if parts else "no pitch"
+
+
+def ik_explain(position, pitch):
+    """The IK solutions of one target, and why it has no more (see :class:`IKExplanation`).
+
+    Parameters
+    ----------
+    position : array_like, shape (3,)
+        The gripper point ``p`` [m] in the base frame.
+    pitch : float
+        ``psi = q2 + q3 + q4`` [rad].
+
+    Returns
+    -------
+    IKExplanation
+
+    Raises
+    ------
+    ValueError
+        If ``position`` is not three finite numbers or ``pitch`` is not finite.
+    """
+    p = finite_array(position, "position", shape=(3,))
+    psi = number(pitch, "pitch")
+    q = ik(p, psi)
+    solved = ik_batch(p[None], psi)
+    branches = tuple(IK_BRANCHES[j] for j in np.flatnonzero(solved.ok[0]))
+    tol = 1e-12
+    outside = (q < LIMITS[:, 0] - tol) | (q > LIMITS[:, 1] + tol)
+    rho = np.hypot(p[0], p[1])
+    q1 = np.arctan2(p[1], p[0]) if rho > AXIS_TOL else 0.0
+    c1, s1 = np.cos(q1), np.sin(q1)
+    wrist = np.empty((2, 3))
+    for f, sign in enumerate((1.0, -1.0)):
+        # the family's in-plane wrist (u, v) along its own facing (sign c1, sign s1)
+        u = sign * rho + D5 * np.sin(psi)
+        wrist[f] = [sign * u * c1, sign * u * s1, p[2] - D5 * np.cos(psi)]
+    distance = np.hypot(np.hypot(wrist[:, 0], wrist[:, 1]), wrist[:, 2] - D1)
+    arcs = merge_arcs(pitch_arcs(p).arcs)
+    if len(arcs):
+        ends = np.concatenate([arcs[:, 0], arcs[:, 1]])
+        if _on_arcs(arcs, np.asarray(psi)):
+            nearest = dh.wrap(psi)
+        else:
+            nearest = dh.wrap(ends[np.argmin(np.abs(dh.wrap(ends - psi)))])
+    else:
+        nearest = np.nan
+    return IKExplanation(
+        position=p,
+        pitch=psi,
+        q=q,
+        branches=branches,
+        outside=outside,
+        wrist=wrist,
+        wrist_distance=distance,
+        reach=(abs(A3 - A4), A3 + A4),
+        arcs=arcs,
+        nearest_pitch=float(nearest),
+    )

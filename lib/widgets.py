@@ -17,6 +17,7 @@ drawing is made when the panel is built, so the static book shows it.
 import html
 import itertools
 import json
+import textwrap
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -113,9 +114,12 @@ class Control:
 class Panel(w.VBox):
     """A panel's live box that also offers its static form as ``text/html``."""
 
-    def __init__(self, children, static_html):
+    def __init__(self, children, static_html, controls=(), draw=None):
         super().__init__(children)
         self.static_html = static_html
+        #: the live controls, and ``draw(**values)``: the figure the panel shows for them
+        self.controls = tuple(controls)
+        self.draw = draw
 
     def _repr_mimebundle_(self, **kwargs):
         data = super()._repr_mimebundle_(**kwargs)
@@ -188,14 +192,49 @@ def static_panel(kind, controls, title, robot=None, **data):
     )
 
 
-def _panel(kind, controls, show, title, **data):
-    return _live(controls, show, static_panel(kind, controls, title, **data))
+def _panel(kind, controls, draw, title, **data):
+    return _live(controls, draw, static_panel(kind, controls, title, **data))
 
 
-def _live(controls, show, static_html):
+def _live(controls, draw, static_html):
+    """The live panel: ``draw(**values)`` makes the figure for the controls' values."""
     widgets = {c.name: c.widget() for c in controls}
+
+    def show(**values):
+        draw(**values)
+        plt.show()
+
     out = w.interactive_output(show, widgets)
-    return Panel([w.VBox(list(widgets.values())), out], static_html)
+    return Panel([w.VBox(list(widgets.values())), out], static_html, controls, draw)
+
+
+#: the gid of a text a panel writes on its figure to say why a control changes nothing there
+EXPLAIN = "explain"
+
+
+def explain(fig, lines, *, colour="#b00000"):
+    """Write the lines of an explanation at the foot of a panel's figure, in room added
+    below its axes (the figure grows; the axes keep their size). The text artist has gid
+    :data:`EXPLAIN`; returns it, or None when there are no lines."""
+    lines = [
+        piece
+        for line in lines
+        for piece in textwrap.wrap(line, 88, subsequent_indent="  ", break_long_words=False)
+    ]
+    if not lines:
+        return None
+    width, height = fig.get_size_inches()
+    extra = 0.13 * len(lines) + 0.08
+    fig.set_size_inches(width, height + extra)
+    grown = height + extra
+    for ax in fig.axes:
+        box = ax.get_position()
+        ax.set_position(
+            [box.x0, (box.y0 * height + extra) / grown, box.width, box.height * height / grown]
+        )
+    return fig.text(
+        0.01, 0.04 / grown, "\n".join(lines), fontsize=7, color=colour, va="bottom", gid=EXPLAIN
+    )
 
 
 def joint_controls(q0_deg=(0, 90, -90, -45, 0), step=1):
@@ -225,7 +264,7 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
     page, dragging the drawing turns the view.
     """
 
-    def show(**q_deg):
+    def draw(**q_deg):
         q = np.radians([q_deg[f"q{i + 1}"] for i in range(lynxmotion.N_JOINTS)])
         p = lynxmotion.position(q)
         psi = np.degrees(lynxmotion.pitch(q))
@@ -233,12 +272,12 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
         fig.suptitle(
             f"p = ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m,  pitch = {psi:.0f} deg", fontsize=10
         )
-        plt.show()
+        return fig
 
     return _panel(
         "arm",
         joint_controls(q0_deg),
-        show,
+        draw,
         "The AL5B arm at the chosen joint angles; drag to turn the view",
         reach=REACH,
     )
@@ -257,26 +296,119 @@ def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
         Control("pitch", "pitch [deg]", pitch_deg, -180, 180, 5),
     ]
 
-    def show(x, y, z, pitch):
-        q, labels = lynxmotion.ik_batch([[x, y, z]], np.radians(pitch)).of(0)
-        inside = lynxmotion.within_limits(q)
-        if len(q):
-            title = f"{len(q)} solution(s), {inside.sum()} within the joint limits"
-        else:
-            title = "out of reach: no solution"
-        fig, ax = plotting.configurations_figure(
-            q, labels, faded=~inside, label_at="legend", figsize=(5.0, 4.6), title=title
-        )
-        ax.scatter([x], [y], [z], color="tab:red", marker="x", s=60)
-        plt.show()
+    def draw(x, y, z, pitch):
+        return ik_figure([x, y, z], pitch, pitch_step=controls[3].step)
 
     return _panel(
         "ik",
         controls,
-        show,
+        draw,
         "Every inverse-kinematics solution for the target; drag to turn the view",
         reach=REACH,
+        pitchGrid=[float(v) for v in pitch_grid(controls[3])],
     )
+
+
+def pitch_grid(control):
+    """The pitches [deg] a pitch slider offers, from ``lo`` to ``hi`` by ``step``."""
+    n = int(round((control.hi - control.lo) / control.step))
+    return control.lo + control.step * np.arange(n + 1)
+
+
+def pitches_within_limits(position, pitches_deg):
+    """The pitches of ``pitches_deg`` [deg] at which ``position`` [m] has an IK solution
+    within the joint limits, as runs of consecutive grid values ``[(first, last), ...]``."""
+    pitches_deg = np.asarray(pitches_deg, dtype=float)
+    found = lynxmotion.ik_batch(
+        np.broadcast_to(np.asarray(position, dtype=float), (len(pitches_deg), 3)),
+        np.radians(pitches_deg),
+    ).inside.any(axis=1)
+    runs, k = [], 0
+    while k < len(found):
+        if found[k]:
+            j = k
+            while j + 1 < len(found) and found[j + 1]:
+                j += 1
+            runs.append((float(pitches_deg[k]), float(pitches_deg[j])))
+            k = j + 1
+        else:
+            k += 1
+    return runs
+
+
+def ik_lines(explained, runs):
+    """The lines the IK panel writes on its picture: lib's explanation
+    (:attr:`lib.lynxmotion.IKExplanation.lines`) and, when no solution is within the joint
+    limits, the slider's pitches that have one (``runs``, from :func:`pitches_within_limits`).
+    """
+    lines = list(explained.lines)
+    if explained.reason != "reached":
+        where = "; ".join(f"{a:.0f}" if a == b else f"{a:.0f} to {b:.0f}" for a, b in runs)
+        lines.append(
+            f"within the joint limits at pitch {where} deg"
+            if runs
+            else "no pitch of the slider reaches it within the joint limits"
+        )
+    return lines
+
+
+def _arm_plane(position):
+    """The horizontal unit vector of the arm's plane through ``position`` (q1 = 0 on the axis)."""
+    rho = np.hypot(position[0], position[1])
+    q1 = np.arctan2(position[1], position[0]) if rho > lynxmotion.AXIS_TOL else 0.0
+    return np.array([np.cos(q1), np.sin(q1), 0.0])
+
+
+def ik_figure(position, pitch_deg, *, pitch_step=5, figsize=(5.0, 4.6)):
+    """The IK panel's picture: every solution (dashed and pale outside the joint limits),
+    the target with its commanded approach (an arrow of length d5 from the facing family's
+    wrist centre to the target), and where no solution is within the limits, why: the
+    wrist centres and the circle the links reach in the arm's plane, or the joints whose
+    limits exclude each solution, and the pitches that would reach the target. Returns the
+    figure. (A drawing helper of the panel; it may move to lib.plotting.)"""
+    position = np.asarray(position, dtype=float)
+    explained = lynxmotion.ik_explain(position, np.radians(pitch_deg))
+    q, labels = explained.q, list(explained.branches)
+    inside = ~explained.outside.any(axis=1)
+    if len(q):
+        title = f"{len(q)} solution(s), {inside.sum()} within the joint limits"
+    else:
+        title = "out of reach: no solution"
+    if len(q):
+        fig, ax = plotting.configurations_figure(
+            q, labels, faded=~inside, label_at="legend", figsize=figsize, title=title
+        )
+    else:  # configurations_figure wants at least one configuration
+        fig = plt.figure(figsize=figsize)
+        ax = plotting.setup_arm_axes(fig.add_subplot(projection="3d"))
+        ax.set_title(title, fontsize=10)
+    ax.scatter(*position, color="tab:red", marker="x", s=60)
+    # the pitch is measured in each family's own facing: facing the target (dark) and
+    # reaching back over the base (pale) approach it from mirrored sides
+    for wrist, alpha in zip(explained.wrist, (1.0, 0.4), strict=True):
+        ax.quiver(
+            *wrist,
+            *(position - wrist),
+            color="#b00000",
+            arrow_length_ratio=0.3,
+            lw=1.5,
+            alpha=alpha,
+            gid="approach",
+        )
+    if explained.reason == "reach":
+        along = _arm_plane(position)
+        t = np.linspace(0, 2 * np.pi, 181)[:, None]
+        shoulder = np.array([0.0, 0.0, lynxmotion.D1])
+        for radius in sorted(set(explained.reach) - {0.0}):
+            ring = shoulder + radius * (np.cos(t) * along + np.sin(t) * [0.0, 0.0, 1.0])
+            ax.plot(*ring.T, color="#b00000", ls=":", lw=1)
+        for k, (marker, face) in enumerate((("o", "#b00000"), ("o", "white"))):
+            ax.plot(*np.stack([shoulder, explained.wrist[k]]).T, color="#b00000", ls="--", lw=0.8)
+            ax.scatter(*explained.wrist[k], marker=marker, s=25, color=face, edgecolors="#b00000")
+    grid = np.arange(-180, 180 + pitch_step / 2, pitch_step)
+    runs = pitches_within_limits(position, grid) if explained.reason != "reached" else []
+    explain(fig, ik_lines(explained, runs))
+    return fig
 
 
 def blend_panel(distance=0.0707, u=0.1, r=3.0):
@@ -290,7 +422,7 @@ def blend_panel(distance=0.0707, u=0.1, r=3.0):
         Control("r", "r = t2/t1", r, 1.0, 10.0, 0.5, digits=1),
     ]
 
-    def show(u, r):
+    def draw(u, r):
         prof = trajectory.blend_profile(distance, u, r)
         fig, _ = plotting.profiles_figure(
             prof.t,
@@ -301,15 +433,31 @@ def blend_panel(distance=0.0707, u=0.1, r=3.0):
             title=f"one segment of {distance:.4f} m: T = {prof.t[-1]:.2f} s",
         )
         fig.set_size_inches(7.0, 5.0)
-        plt.show()
+        return fig
 
     return _panel(
         "blend",
         controls,
-        show,
+        draw,
         "Path length, speed and acceleration of one blended straight segment",
         distance=float(distance),
         speedMax=controls[0].hi,
+    )
+
+
+def parallel_lines(robot, pose):
+    """Why a pose of the 3-RRR is out of reach, one line per leg that cannot reach it: its
+    platform joint's distance from its base joint against the leg's span ``[|S - L|, S + L]``
+    (lib.parallel's reach condition); and that the working mode then changes nothing."""
+    reach = robot.legs_reach(pose)
+    e = np.hypot(*(robot.platform(pose) - robot.base).T)
+    lines = [
+        f"leg {parallel.LEGS[i]}: platform joint {e[i]:.0f} mm from its base joint;"
+        f" the leg reaches {abs(robot.S[i] - robot.L):.0f} to {robot.S[i] + robot.L:.0f} mm"
+        for i in np.flatnonzero(~reach)
+    ]
+    return (
+        lines + ["(the working mode chooses among solutions: here there are none)"] if lines else []
     )
 
 
@@ -338,7 +486,7 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
         ),
     ]
 
-    def show(x, y, alpha, mode):
+    def draw(x, y, alpha, mode):
         fig, ax = plt.subplots(figsize=(5.0, 4.6))
         pose = (float(x), float(y), np.radians(alpha))
         reach = robot.legs_reach(pose)
@@ -346,21 +494,35 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
             base = np.vstack([robot.base, robot.base[:1]])
             ax.plot(*base.T, color="0.3", ls="--")
             ax.plot(x, y, "rx", ms=10)
+            joints = robot.platform(pose)
+            ax.plot(*np.vstack([joints, joints[:1]]).T, color="0.5", ls=":", marker="o", ms=3)
+            t = np.linspace(0, 2 * np.pi, 181)
+            for i in np.flatnonzero(~reach):
+                for radius in {abs(robot.S[i] - robot.L), robot.S[i] + robot.L} - {0.0}:
+                    ax.plot(
+                        *(robot.base[i][:, None] + radius * np.stack([np.cos(t), np.sin(t)])),
+                        color="#b00000",
+                        ls=":",
+                        lw=1,
+                    )
+                ax.plot(*np.stack([robot.base[i], joints[i]]).T, color="#b00000", ls="--", lw=0.8)
+                ax.plot(*joints[i], "o", color="#b00000", ms=5)
             missing = ", ".join(parallel.LEGS[i] for i in np.flatnonzero(~reach))
             ax.set(aspect="equal", title=f"out of reach of leg(s) {missing}")
             ax.title.set_fontsize(8)
+            explain(fig, parallel_lines(robot, pose))
         else:
             plotting.draw_parallel(ax, robot, pose, mode)
             angles = np.degrees(robot.ik(pose, mode=mode).theta)
             ax.set_title("theta = (" + ", ".join(f"{a:.1f}" for a in angles) + ") deg", fontsize=10)
-        plt.show()
+        return fig
 
     margin = robot.L
     extent = (-margin, robot.R + margin, -margin, top + margin)
     return _panel(
         "parallel",
         controls,
-        show,
+        draw,
         "The planar 3-RRR robot at the chosen pose and working mode",
         robot=robot,
         extent=[float(v) for v in extent],
@@ -374,15 +536,17 @@ def scene_panel(controls, scene, title, extent):
     ``scene(**values)`` returns ``(layers, readout)``: ``layers`` a list of layers, each a
     list of shapes ``{"kind": "polygon" | "line" | "points", "points": [[x, y], ...],
     "fill", "stroke", "width", "dash", "size"}`` in the units of ``extent`` = (x_min, x_max,
-    y_min, y_max); ``readout`` the HTML read out beside the drawing. A layer that several
-    states share (a world's obstacles) is stored once. Returns the HTML of the panel.
+    y_min, y_max); ``readout`` the HTML read out beside the drawing. ``scene`` may return a
+    third item, lines of text the drawing writes at its foot (its title, or why a control
+    changes nothing in that state). A layer that several states share (a world's obstacles)
+    is stored once. Returns the HTML of the panel.
     """
     for c in controls:
         if c.kind not in ("select", "choice"):
             raise ValueError(f"control {c.name!r} must be a select or a choice, got {c.kind!r}")
     layers, index, scenes = [], {}, {}
     for combo in itertools.product(*(c.options for c in controls)):
-        found, readout = scene(**dict(zip((c.name for c in controls), combo, strict=True)))
+        found, readout, *lines = scene(**dict(zip((c.name for c in controls), combo, strict=True)))
         ids = []
         for layer in found:
             key = json.dumps(layer, sort_keys=True)
@@ -391,6 +555,8 @@ def scene_panel(controls, scene, title, extent):
                 layers.append(layer)
             ids.append(index[key])
         scenes["|".join(str(v) for v in combo)] = {"layers": ids, "readout": readout}
+        if lines and lines[0]:
+            scenes["|".join(str(v) for v in combo)]["lines"] = list(lines[0])
     return static_panel(
         "scenes", controls, title, layers=layers, scenes=scenes, extent=[float(v) for v in extent]
     )
@@ -472,6 +638,16 @@ def _bug_scene(scene, result, safety=0.1):
     return [world, stretches]
 
 
+def _bug_notes(planner, sensor_range):
+    """What the bug panel writes on its picture about the range R: its circle about the
+    start (Tangent Bug), or that the planner does not use it (Bug1 and Bug2)."""
+    if planner != "Tangent Bug":
+        return [f"{planner} senses by touch: the range R changes nothing"]
+    if np.isfinite(float(sensor_range)):
+        return [f"dotted: the sensing range R = {sensor_range} about the start"]
+    return ["range R = inf: the sensor sees every obstacle in its line of sight"]
+
+
 def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"):
     """Menus for the world and the planner and sliders for the sensing range and the step;
     every change re-runs the planner and redraws its path, coloured by mode.
@@ -496,14 +672,26 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
     near = min(STATIC_STEPS, key=lambda s: abs(float(s) - step))
     static = menus + [live[2], Control("step", "step", near, kind="choice", options=STATIC_STEPS)]
 
-    def show(world, planner, sensor_range, step):
+    def draw(world, planner, sensor_range, step):
         scene, result = _run(world, planner, sensor_range, step)
         fig, ax = plt.subplots(figsize=(5.4, 4.2))
         plotting.draw_world(ax, scene, safety=0.1)
         plotting.draw_path(ax, result)
         plotting.mode_legend(ax, loc="lower right")
         ax.set_title(_title(planner, result), fontsize=10)
-        plt.show()
+        if planner == "Tangent Bug" and np.isfinite(float(sensor_range)):
+            t = np.linspace(0, 2 * np.pi, 121)
+            ax.plot(
+                *(
+                    np.asarray(scene.start)[:, None]
+                    + float(sensor_range) * np.stack([np.cos(t), np.sin(t)])
+                ),
+                color="#1f77b4",
+                ls=":",
+                lw=1,
+            )
+        explain(fig, _bug_notes(planner, sensor_range))
+        return fig
 
     runs = {}
 
@@ -514,7 +702,24 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
         if key not in runs:
             runs[key] = _run(*key)
         found, result = runs[key]
-        return _bug_scene(found, result), html.escape(_title(planner, result))
+        layers = _bug_scene(found, result)
+        if planner == "Tangent Bug" and np.isfinite(float(sensor_range)):
+            t = np.linspace(0, 2 * np.pi, 61)
+            ring = np.asarray(found.start)[None, :] + float(sensor_range) * np.stack(
+                [np.cos(t), np.sin(t)], axis=1
+            )
+            layers.append(
+                [
+                    {
+                        "kind": "line",
+                        "points": np.round(ring, 4).tolist(),
+                        "stroke": "#1f77b4",
+                        "dash": "2 3",
+                    }
+                ]
+            )
+        title = _title(planner, result)
+        return layers, html.escape(title), [title, *_bug_notes(planner, sensor_range)]
 
     points = np.vstack(
         [
@@ -526,4 +731,4 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
     static_html = scene_panel(
         static, scene, "The planner's path in the chosen world", (lo[0], hi[0], lo[1], hi[1])
     )
-    return _live(live, show, static_html)
+    return _live(live, draw, static_html)

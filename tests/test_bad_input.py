@@ -45,6 +45,8 @@ RECORDS = {
     "lib.arm_paths.DetourPlan",
     "lib.arm_paths.LineTrajectory",
     "lib.lynxmotion.IKSolutions",
+    "lib.lynxmotion.IKExplanation",
+    "lib.lynxmotion.PitchArcs",
     "lib.parallel.AssemblyModes",
     "lib.parallel.LegAngles",
     "lib.parallel.SingularityMap",
@@ -74,6 +76,8 @@ EXPERIMENT = bug.run_experiment([3, 4], ["Bug2", "TB R=1"], step=0.1, workers=1)
 
 RECORD_INSTANCES = {
     "lib.lynxmotion.IKSolutions": lambda: lynxmotion.ik_batch([[0.2, 0.0, 0.1]] * 2, -1.0),
+    "lib.lynxmotion.IKExplanation": lambda: lynxmotion.ik_explain([0.3, 0.0, 0.3], 0.0),
+    "lib.lynxmotion.PitchArcs": lambda: lynxmotion.pitch_arcs([0.2, 0.0, 0.1]),
     "lib.bug.result.BugResult": lambda: bug.bug1(SMALL, [1.0, 1.0], [6.0, 6.0]),
     "lib.bug.experiments.Experiment": lambda: EXPERIMENT,
     # the planners' shared machinery, made as the planners make it (from bug.setup)
@@ -91,6 +95,7 @@ BASE = {
     "pitch": lambda: -np.pi / 2,
     "roll": lambda: 0.0,
     "T": lambda: lynxmotion.fk([0.1, 1.2, -0.8, -1.0, 0.0]),
+    "arcs": lambda: [[-2.5, -0.2], [0.3, 2.9], [2.0, 4.0]],
     "points": lambda: VIA,
     "spheres": lambda: [SPHERE],
     "u": lambda: 0.1,

@@ -131,3 +131,141 @@ export function rrrIk(x, y, alpha) {
     return { ok, e, theta, elbows, platform: pp };
   });
 }
+
+// the pitches at which a gripper point has an IK solution, joint limits aside, as
+// lynxmotion.pitch_arcs: four arcs [start, end] (forward family's two, then the back
+// family's), null where an arc does not exist
+export function pitchArcs(p) {
+  const [A3, A4, D1, D5] = [ARM.a3, ARM.a4, ARM.d1, ARM.d5];
+  const rho = Math.hypot(p[0], p[1]), h = p[2] - D1, dist = Math.hypot(rho, h);
+  const longest = A3 + A4, shortest = Math.abs(A3 - A4);
+  let sHi, sLo;
+  if (dist === 0) {
+    sHi = D5 <= longest ? Infinity : -Infinity;
+    sLo = D5 >= shortest ? -Infinity : Infinity;
+  } else {
+    const base = dist * dist + D5 * D5, scale = 2 * D5 * dist;
+    sHi = (longest * longest - base) / scale;
+    sLo = (shortest * shortest - base) / scale;
+  }
+  const hiOn = sHi < 1, loOn = sLo > -1;
+  const none = sHi < -1 || sLo > 1 || sLo > sHi;
+  const clip = s => Math.min(1, Math.max(-1, s));
+  const A = Math.asin(clip(sHi)), B = Math.asin(clip(sLo));
+  const first = hiOn && loOn ? [B, A] : hiOn ? [-PI - A, A] : loOn ? [B, PI - B] : [-PI, PI];
+  const out = [];
+  for (const w of [rho, -rho]) {
+    const beta = Math.atan2(h, w);
+    [[first, !none], [[PI - A, PI - B], hiOn && loOn && !none]].forEach(([[s, e], exists]) => {
+      const lo = wrap(s + beta);
+      out.push(exists ? [lo, lo + (e - s)] : null);
+    });
+  }
+  return out;
+}
+
+// their union as disjoint arcs in increasing order of start, as lynxmotion.merge_arcs
+export function mergeArcs(arcs) {
+  const list = arcs.filter(Boolean);
+  if (list.some(([s, e]) => e - s >= 2 * PI - 1e-12)) return [[-PI, PI]];
+  const sorted = list.map(([s, e]) => [wrap(s), wrap(s) + (e - s)]).sort((a, b) => a[0] - b[0]);
+  const merged = [];
+  for (const [s, e] of sorted) {
+    if (merged.length && s <= merged[merged.length - 1][1]) {
+      merged[merged.length - 1][1] = Math.max(merged[merged.length - 1][1], e);
+    } else merged.push([s, e]);
+  }
+  while (merged.length > 1 && merged[merged.length - 1][1] >= merged[0][0] + 2 * PI) {
+    const first = merged.shift();
+    merged[merged.length - 1][1] = Math.max(merged[merged.length - 1][1], first[1] + 2 * PI);
+  }
+  if (merged.length && merged[merged.length - 1][1] - merged[merged.length - 1][0] >= 2 * PI - 1e-12) {
+    return [[-PI, PI]];
+  }
+  return merged;
+}
+
+const onArcs = (arcs, psi) => arcs.some(([s, e]) => {
+  const off = (psi - s) - 2 * PI * Math.floor((psi - s) / (2 * PI));
+  return off <= e - s + 1e-12;
+});
+
+// arcs of pitch in whole degrees, as lynxmotion.format_arcs
+export function formatArcs(arcs) {
+  const d = a => (a * 180 / PI).toFixed(0);
+  if (arcs.length === 1 && arcs[0][1] - arcs[0][0] >= 2 * PI - 1e-12) return "every pitch";
+  if (!arcs.length) return "no pitch";
+  return arcs.map(([s, e]) => (e > PI ? `${d(s)} to ${d(e - 2 * PI)} deg via 180`
+                                       : `${d(s)} to ${d(e)} deg`)).join("; ");
+}
+
+const FAMILIES = ["forward", "back"];
+
+// why a target has the solutions it has, as lynxmotion.ik_explain: reason "reached",
+// "limits" or "reach", the wrist centres and their distances, the arcs of pitch, the nearest
+// pitch on them, each solution's joints outside their limits, and the lines of text
+export function ikExplain(p, psi) {
+  const { q, ok } = ikSlots(p, psi);
+  const sols = [];
+  q.forEach((qk, k) => {
+    if (!ok[k]) return;
+    const outside = qk.map((a, j) => a < ARM.limits[j][0] - 1e-12 || a > ARM.limits[j][1] + 1e-12);
+    sols.push({ q: qk, branch: ARM.branches[k], outside });
+  });
+  const rho = Math.hypot(p[0], p[1]);
+  const q1 = rho > ARM.axisTol ? Math.atan2(p[1], p[0]) : 0;
+  const [c1, s1] = [Math.cos(q1), Math.sin(q1)];
+  const wrist = [1, -1].map(sign => {
+    const u = sign * rho + ARM.d5 * Math.sin(psi);
+    return [sign * u * c1, sign * u * s1, p[2] - ARM.d5 * Math.cos(psi)];
+  });
+  const distance = wrist.map(w => Math.hypot(Math.hypot(w[0], w[1]), w[2] - ARM.d1));
+  const arcs = mergeArcs(pitchArcs(p));
+  let nearest = NaN;
+  if (arcs.length) {
+    if (onArcs(arcs, psi)) nearest = wrap(psi);
+    else {
+      const ends = [...arcs.map(a => a[0]), ...arcs.map(a => a[1])];
+      let best = Infinity;
+      for (const e of ends) {
+        const gap = Math.abs(wrap(e - psi));
+        if (gap < best) { best = gap; nearest = wrap(e); }
+      }
+    }
+  }
+  const reach = [Math.abs(ARM.a3 - ARM.a4), ARM.a3 + ARM.a4];
+  const reason = !sols.length ? "reach" : sols.every(s => s.outside.some(Boolean)) ? "limits"
+    : "reached";
+  const d = a => (a * 180 / PI).toFixed(0);
+  const lines = [];
+  if (reason === "reach") {
+    const far = distance.map((r, f) => `${r.toFixed(3)} m (${FAMILIES[f]})`).join(" and ");
+    const span = reach[0] === 0 ? `${reach[1].toFixed(3)} m`
+      : `${reach[0].toFixed(3)} to ${reach[1].toFixed(3)} m`;
+    lines.push(`out of reach: wrist centre ${far} from the shoulder;`, `the links reach ${span}`);
+    lines.push(Number.isNaN(nearest) ? "no pitch reaches this point"
+      : `nearest pitch that reaches it: ${d(nearest)} deg (of ${formatArcs(arcs)})`);
+  } else if (reason === "limits") {
+    lines.push("every solution breaks a joint limit:");
+    sols.forEach(s => {
+      const joints = s.outside.map((bad, j) => bad && `q${j + 1} = ${d(s.q[j])} deg (range `
+        + `${d(ARM.limits[j][0])} to ${d(ARM.limits[j][1])})`).filter(Boolean).join(", ");
+      lines.push(`${s.branch}: ${joints}`);
+    });
+  }
+  return { reason, sols, wrist, distance, reach, arcs, nearest, lines };
+}
+
+// the pitches of a grid [deg] at which p has a solution within the limits, as runs
+// [first, last] of consecutive grid values (widgets.pitches_within_limits)
+export function pitchesWithinLimits(p, grid) {
+  const runs = [];
+  let open = null;
+  grid.forEach((g, k) => {
+    const found = ik(p, g * PI / 180).some(s => s.inside);
+    if (found) {
+      if (open) open[1] = g; else { open = [g, g]; runs.push(open); }
+    } else open = null;
+  });
+  return runs;
+}

@@ -105,15 +105,86 @@ function armPanel(v) {
 }
 
 const PALETTE = ["#440154", "#31688e", "#35b779", "#b5de2b"];
+// lines of explanation at the foot of the drawing, on a pale band (class "explain")
+function wrapLine(line, width = 88) {  // greedy, at spaces; later pieces indented
+  const out = [];
+  let rest = line;
+  while (rest.length > width) {
+    const cut = rest.lastIndexOf(" ", width);
+    if (cut <= 0) break;
+    out.push(rest.slice(0, cut));
+    rest = "  " + rest.slice(cut + 1);
+  }
+  out.push(rest);
+  return out;
+}
+function explainText(given, colour = "#b00000") {
+  const lines = given.flatMap(l => wrapLine(l));
+  if (!lines.length) return;
+  const g = el("g", { class: "explain" });
+  const top = H - 6 - 12 * lines.length;
+  el("rect", { x: 0, y: top, width: W, height: H - top, fill: "white", opacity: 0.85 }, g);
+  lines.forEach((line, k) => {
+    const t = el("text", { x: 4, y: top + 12 * (k + 1), "font-size": 9, fill: colour,
+                           "font-family": "sans-serif" }, g);
+    t.textContent = line;
+  });
+}
+function arrow(from, to, colour, opacity) {  // a line with a small head at its end
+  const [a, b] = [project(from), project(to)];
+  const dx = b[0] - a[0], dy = b[1] - a[1], n = Math.hypot(dx, dy) || 1;
+  const [ux, uy] = [dx / n, dy / n];
+  const head = [[b[0] - 8 * ux + 4 * uy, b[1] - 8 * uy - 4 * ux],
+                [b[0] - 8 * ux - 4 * uy, b[1] - 8 * uy + 4 * ux]];
+  el("polyline", { points: pts([a, b]), stroke: colour, "stroke-width": 2, opacity,
+                   class: "approach" });
+  el("polygon", { points: pts([b, ...head]), fill: colour, opacity });
+}
+
 function ikPanel(v) {
   const p = [v.x, v.y, v.z];
-  const sols = ik(p, v.pitch * deg);
+  const psi = v.pitch * deg;
+  const sols = ik(p, psi);
+  const why = ikExplain(p, psi);
   clear();
   drawGround();
   sols.forEach((s, k) => drawArm(s.q, PALETTE[k], !s.inside));
   const [tx, ty] = project(p);
   el("path", { d: `M${tx - 6},${ty - 6}L${tx + 6},${ty + 6}M${tx - 6},${ty + 6}L${tx + 6},${ty - 6}`,
                stroke: "#d62728", "stroke-width": 2.5 });
+  // the commanded approach, in each family's own facing: facing the target (dark) and
+  // reaching back over the base (pale)
+  why.wrist.forEach((w, f) => arrow(w, p, "#b00000", f === 0 ? 1 : 0.4));
+  if (why.reason === "reach") {  // the circle the links reach, and both wrist centres
+    const rho = Math.hypot(p[0], p[1]);
+    const q1 = rho > ARM.axisTol ? Math.atan2(p[1], p[0]) : 0;
+    const sh = [0, 0, ARM.d1];
+    why.reach.filter(r => r > 0).forEach(r => {
+      const ring = Array.from({ length: 121 }, (_, i) => {
+        const t = (2 * Math.PI * i) / 120;
+        return project([r * Math.cos(t) * Math.cos(q1), r * Math.cos(t) * Math.sin(q1),
+                        sh[2] + r * Math.sin(t)]);
+      });
+      el("polyline", { points: pts(ring), fill: "none", stroke: "#b00000",
+                       "stroke-dasharray": "2 3", class: "reach" });
+    });
+    why.wrist.forEach((w, f) => {
+      el("polyline", { points: pts([project(sh), project(w)]), stroke: "#b00000",
+                       "stroke-dasharray": "5 3", "stroke-width": 0.8 });
+      const [wx, wy] = project(w);
+      el("circle", { cx: wx, cy: wy, r: 3.5, fill: f === 0 ? "#b00000" : "white",
+                     stroke: "#b00000", class: "wrist" });
+    });
+  }
+  const runs = why.reason === "reached" ? [] : pitchesWithinLimits(p, panel.pitchGrid);
+  const lines = [...why.lines];
+  if (why.reason !== "reached") {
+    const where = runs.map(([a, b]) => (a === b ? `${a.toFixed(0)}` : `${a.toFixed(0)} to ${b.toFixed(0)}`))
+      .join("; ");
+    lines.push(runs.length ? `within the joint limits at pitch ${where} deg`
+      : "no pitch of the slider reaches it within the joint limits");
+  }
+  explainText(lines);
   const inside = sols.filter(s => s.inside).length;
   const head = sols.length
     ? `<span data-value="count">${sols.length}</span> solution(s), `
@@ -123,7 +194,9 @@ function ikPanel(v) {
     + `<span style="color:${PALETTE[k]}">&#9632;</span> ${s.branch}: q = (`
     + s.q.map(a => `<span data-angle>${fmt(a / deg, 1)}</span>`).join(", ")
     + `) deg, ${s.inside ? "within the limits" : "outside the limits (dashed)"}</li>`);
-  readout.innerHTML = `${head}<ul>${rows.join("")}</ul>`;
+  readout.innerHTML = `${head}<ul>${rows.join("")}</ul>`
+    + `<span hidden data-value="reason">${why.reason}</span>`
+    + (lines.length ? `<p class="explain-text">${lines.join(" ")}</p>` : "");
 }
 
 // ---------------------------------------------------------------- plots in 2-D
@@ -190,8 +263,26 @@ function parallelPanel(v) {
     const [cx, cy] = map([v.x, v.y]);
     el("path", { d: `M${cx - 6},${cy - 6}L${cx + 6},${cy + 6}M${cx - 6},${cy + 6}L${cx + 6},${cy - 6}`,
                  stroke: "#d62728", "stroke-width": 2.5 });
+    // the platform's joints, and for each leg that cannot reach, the ring it reaches
+    el("polygon", { points: pts(legs.map(l => map(l.platform))), fill: "none", stroke: "#888",
+                    "stroke-dasharray": "2 3" });
+    const lines = [];
+    legs.forEach((l, i) => {
+      if (l.ok) return;
+      const S = RRR.S[i];
+      [Math.abs(S - RRR.L), S + RRR.L].filter(r => r > 0).forEach(r => el("circle", {
+        cx: map(B[i])[0], cy: map(B[i])[1], r: r * size, fill: "none", stroke: "#b00000",
+        "stroke-dasharray": "2 3", class: "reach" }));
+      el("polyline", { points: pts([map(B[i]), map(l.platform)]), stroke: "#b00000",
+                       "stroke-dasharray": "5 3", "stroke-width": 0.8 });
+      el("circle", { cx: map(l.platform)[0], cy: map(l.platform)[1], r: 3.5, fill: "#b00000" });
+      lines.push(`leg ${RRR.legs[i]}: platform joint ${l.e.toFixed(0)} mm from its base joint;`
+        + ` the leg reaches ${Math.abs(S - RRR.L).toFixed(0)} to ${(S + RRR.L).toFixed(0)} mm`);
+    });
+    lines.push("(the working mode chooses among solutions: here there are none)");
+    explainText(lines);
     readout.innerHTML = `out of reach: leg(s) <span data-value="legs">${bad.join(", ")}</span>`
-      + " cannot reach the platform";
+      + ` cannot reach the platform <p class="explain-text">${lines.join(" ")}</p>`;
     return;
   }
   el("polygon", { points: pts(legs.map(l => map(l.platform))), fill: "#bbb", stroke: "#333",
@@ -232,6 +323,7 @@ function scenePanel(v) {
       }
     }
   }
+  explainText(scene.lines || [], "#333");
   readout.innerHTML = scene.readout;
 }
 
@@ -242,4 +334,5 @@ root.querySelectorAll("input, select").forEach(c => c.addEventListener("input", 
 if (panel.kind === "arm" || panel.kind === "ik") dragToTurn(redraw);
 redraw();
 root.dataset.ready = "true";
-window.bookPanels = { wrap, frames, fk, pitch, withinLimits, ikSlots, ik, blend, platform, rrrIk };
+window.bookPanels = { wrap, frames, fk, pitch, withinLimits, ikSlots, ik, blend, platform, rrrIk,
+                      pitchArcs, mergeArcs, ikExplain, pitchesWithinLimits, formatArcs };

@@ -1,0 +1,116 @@
+"""The pitches at which a point is reachable (lynxmotion.pitch_arcs, merge_arcs) and the
+explanation of an IK answer (ik_explain), over generated targets with their boundaries."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from lib import lynxmotion as L
+
+RNG_SEEDS = range(5)
+
+
+def _targets(rng, n):
+    """Points near and beyond the arm's reach, some on the base axis and at the shoulder."""
+    p = rng.uniform([-0.35, -0.35, -0.25], [0.35, 0.35, 0.45], (n, 3))
+    p[: n // 10, :2] = 0.0  # on the base axis
+    p[n // 10] = [0.0, 0.0, L.D1]  # the shoulder itself
+    reached = L.position(rng.uniform(-np.pi, np.pi, (n // 4, 5)))
+    return np.vstack([p, reached])
+
+
+def _solvable(p, psi):
+    return L.ik_batch(p, psi).counts > 0
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_a_pitch_on_the_arcs_has_a_solution_and_one_off_them_has_none(seed):
+    rng = np.random.default_rng(seed)
+    p = _targets(rng, 2000)
+    found = L.pitch_arcs(p)
+    arcs = found.arcs
+    psi = rng.uniform(-np.pi, np.pi, len(p))
+    on = found.contains(psi)
+    assert np.array_equal(found.ok, ~np.isnan(arcs[..., 0]))
+    assert np.array_equal(on, _solvable(p, psi))
+    # the ends of every arc: solvable there, and not just beyond (unless another arc goes on)
+    for end, beyond in ((0, -1e-6), (1, 1e-6)):
+        edge = arcs[..., end]
+        has = ~np.isnan(edge)
+        rows, slots = np.nonzero(has)
+        at = edge[rows, slots]
+        assert _solvable(p[rows], at).all()
+        past = at + beyond
+        full = arcs[rows, slots, 1] - arcs[rows, slots, 0] >= 2 * np.pi - 1e-9
+        outside = ~L._on_arcs(arcs[rows], past) & ~full
+        assert not _solvable(p[rows][outside], past[outside]).any()
+        assert outside.sum() > 100  # the boundaries were tried
+
+
+def test_arcs_of_known_points():
+    # straight ahead at shoulder height, 0.2 m out: the forward wrist (0.2 + d5 sin psi,
+    # -d5 cos psi) stays within 0.2 m for sin psi <= -1/4, the back one for sin psi >= 1/4
+    arcs = L.merge_arcs(L.pitch_arcs([0.2, 0.0, L.D1]).arcs)
+    a = np.arcsin(0.25)
+    assert_allclose(arcs, [[-np.pi + a, -a], [a, np.pi - a]], atol=1e-12)
+    # beyond a3 + a4 + d5 no pitch reaches
+    assert not L.pitch_arcs([0.31, 0.0, L.D1]).ok.any()
+    # at the shoulder every pitch reaches (the wrist is d5 <= a3 + a4 away)
+    assert_allclose(L.merge_arcs(L.pitch_arcs([0.0, 0.0, L.D1]).arcs), [[-np.pi, np.pi]])
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_merged_arcs_are_the_same_set(seed):
+    rng = np.random.default_rng(100 + seed)
+    p = _targets(rng, 300)
+    psi = rng.uniform(-np.pi, np.pi, 50)
+    for arcs in L.pitch_arcs(p).arcs:
+        merged = L.merge_arcs(arcs)
+        assert np.all(np.diff(merged[:, 0]) > 0)
+        assert np.array_equal(
+            L._on_arcs(np.broadcast_to(merged, (50, *merged.shape)), psi),
+            L._on_arcs(np.broadcast_to(arcs, (50, 4, 2)), psi),
+        )
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_ik_explain_agrees_with_ik(seed):
+    rng = np.random.default_rng(200 + seed)
+    p = _targets(rng, 200)
+    psi = rng.uniform(-np.pi, np.pi, len(p))
+    for point, pitch in zip(p, psi, strict=True):
+        e = L.ik_explain(point, pitch)
+        q = L.ik(point, pitch)
+        assert_allclose(e.q, q)
+        inside = L.within_limits(q)
+        assert e.reason == ("reach" if not len(q) else "reached" if inside.any() else "limits")
+        assert np.array_equal(~e.outside.any(axis=1), inside)
+        # the wrist is d5 behind the gripper point along the approach, d(shoulder) as stated
+        assert_allclose(np.linalg.norm(e.wrist - point, axis=1), L.D5)
+        assert_allclose(np.linalg.norm(e.wrist - [0, 0, L.D1], axis=1), e.wrist_distance)
+        if e.reason == "reach":
+            assert (e.wrist_distance > L.A3 + L.A4).all() and e.lines
+        if np.isfinite(e.nearest_pitch):
+            assert len(L.ik(point, e.nearest_pitch))
+            if len(q):
+                assert_allclose(np.cos(e.nearest_pitch - pitch), 1.0)
+        else:
+            assert not len(q) and not len(e.arcs)
+        if e.reason == "limits":
+            assert len(e.lines) == 1 + len(q)
+
+
+def test_bad_input_names_the_argument():
+    for bad in ([0.1, 0.2], [np.nan, 0, 0], "x"):
+        with pytest.raises((ValueError, TypeError), match="position"):
+            L.ik_explain(bad, 0.0)
+    with pytest.raises(ValueError, match="pitch"):
+        L.ik_explain([0.2, 0, 0.1], np.inf)
+    with pytest.raises(ValueError, match="positions"):
+        L.pitch_arcs([[0.1, 0.2]])
+    with pytest.raises(ValueError, match="pitch"):
+        L.pitch_arcs([[0.1, 0.2, 0.3]] * 2).contains([0.1, 0.2, 0.3])
+    with pytest.raises(ValueError, match="arcs"):
+        L.merge_arcs([[1.0, 0.0]])
+    with pytest.raises(ValueError, match="arcs"):
+        L.format_arcs([1.0, 2.0])

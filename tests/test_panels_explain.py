@@ -1,0 +1,127 @@
+"""Every panel answers each of its controls: moving one changes the picture, or the picture
+says why it cannot (a text artist with gid ``widgets.EXPLAIN``). And the IK panel's
+explanation comes from lib (``lynxmotion.ik_explain``, ``pitch_arcs``)."""
+
+import hashlib
+import re
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+from lib import lynxmotion, widgets
+
+DPI = 30  # enough to tell two drawings apart
+
+
+def _picture(fig):
+    fig.set_dpi(DPI)
+    fig.canvas.draw()
+    digest = hashlib.sha1(np.asarray(fig.canvas.buffer_rgba()).tobytes()).hexdigest()
+    explained = any(
+        t.get_gid() == widgets.EXPLAIN and t.get_visible() and t.get_text().strip()
+        for t in fig.texts
+    )
+    plt.close(fig)
+    return digest, explained
+
+
+def _values(control):
+    """Every value of a menu, or a slider's ends, middle and the steps next to its ends."""
+    if control.kind in ("select", "choice"):
+        return list(control.options)
+    lo, hi, step = control.lo, control.hi, control.step
+    mid = lo + step * round((hi - lo) / (2 * step))
+    return sorted({lo, lo + step, mid, hi - step, hi})
+
+
+def _neighbour(control, value):
+    if control.kind in ("select", "choice"):
+        options = list(control.options)
+        return options[(options.index(value) + 1) % len(options)]
+    return (
+        value + control.step if value + control.step <= control.hi + 1e-9 else value - control.step
+    )
+
+
+def _states(panel, rng, n):
+    """The panel's first state, and n random states on the controls' grids."""
+    first = {c.name: c.value for c in panel.controls}
+    out = [first]
+    for _ in range(n):
+        state = {}
+        for c in panel.controls:
+            values = _values(c) if c.kind != "slider" else None
+            if values is not None:
+                state[c.name] = values[rng.integers(len(values))]
+            else:
+                k = rng.integers(0, round((c.hi - c.lo) / c.step) + 1)
+                state[c.name] = round(c.lo + k * c.step, 10)
+        out.append(state)
+    return out
+
+
+PANELS = {
+    "arm": lambda: widgets.arm_panel(),
+    "ik": lambda: widgets.ik_panel(target=(0.1, 0.0, 0.35), pitch_deg=10),
+    "blend": lambda: widgets.blend_panel(),
+    "parallel": lambda: widgets.parallel_panel(),
+}
+
+
+@pytest.mark.parametrize("name", sorted(PANELS))
+def test_every_control_changes_the_picture_or_the_picture_says_why(name):
+    panel = PANELS[name]()
+    plt.close("all")
+    rng = np.random.default_rng(7)
+    silent = []
+    for state in _states(panel, rng, 3):
+        for c in panel.controls:
+            for value in _values(c) if c.kind != "slider" else [c.lo, state[c.name], c.hi]:
+                here = {**state, c.name: value}
+                there = {**here, c.name: _neighbour(c, value)}
+                (a, why_a), (b, why_b) = _picture(panel.draw(**here)), _picture(panel.draw(**there))
+                if a == b and not (why_a and why_b):
+                    silent.append((c.name, here, there[c.name]))
+    assert not silent, f"{len(silent)} moves changed nothing unexplained: {silent[:3]}"
+
+
+def test_ik_panel_out_of_reach_draws_the_reason_and_moves_with_the_pitch():
+    panel = PANELS["ik"]()
+    far = {"x": 0.3, "y": 0.0, "z": 0.4}
+    pictures = {_picture(panel.draw(**far, pitch=p))[0] for p in (-90, -45, 0, 45)}
+    assert len(pictures) == 4  # the approach arrow and the wrist centres follow the pitch
+    fig = panel.draw(**far, pitch=0)
+    text = " ".join(t.get_text() for t in fig.texts if t.get_gid() == widgets.EXPLAIN)
+    explained = lynxmotion.ik_explain([0.3, 0.0, 0.4], 0.0)
+    assert explained.reason == "reach"
+    assert f"{explained.wrist_distance[0]:.3f} m (forward)" in text
+    assert "the links reach 0.200 m" in text
+    plt.close("all")
+
+
+def test_bug_panel_says_the_range_does_nothing_for_planners_that_touch():
+    panel = widgets.bug_panel()
+    plt.close("all")
+    # Bug2 does not use the range: the picture says so in both states
+    for r in ("1", "inf"):
+        _, explained = _picture(panel.draw(world="trap", planner="Bug2", sensor_range=r, step=0.05))
+        assert explained
+    a, _ = _picture(panel.draw(world="trap", planner="Tangent Bug", sensor_range="1", step=0.05))
+    b, _ = _picture(panel.draw(world="trap", planner="Tangent Bug", sensor_range="2", step=0.05))
+    assert a != b
+    assert "senses by touch" in panel.static_html
+
+
+def test_every_live_and_static_control_has_a_visible_label():
+    for make in (*PANELS.values(), widgets.bug_panel):
+        panel = make()
+        plt.close("all")
+        assert all(c.description.strip() for c in panel.children[0].children)
+        idents = re.findall(r'<(?:input|select)[^>]* id="([^"]+)"', panel.static_html)
+        assert len(idents) == len(panel.controls)
+        for ident in idents:
+            label = re.search(
+                rf'<label for="{re.escape(ident)}">([^<]+)</label>', panel.static_html
+            )
+            assert label and label.group(1).strip(), ident
