@@ -735,7 +735,8 @@ class IKExplanation:
     frame, ``wrist_distance`` (2,) [m] its distance from the shoulder (0, 0, d1), ``reach``
     the links' span ``(|a3 - a4|, a3 + a4)``; ``arcs`` (m, 2) [rad] are the pitches at which
     the point has a solution (:func:`merge_arcs` of :func:`pitch_arcs`' arcs), ``nearest_pitch``
-    [rad] the one of them nearest the pitch asked for (NaN when the point has none).
+    [rad] the one of them nearest the pitch asked for (the lower of two as near; NaN when the point
+    has none).
     """
 
     position: np.ndarray
@@ -854,7 +855,11 @@ def ik_explain(position, pitch):
         if _on_arcs(arcs, np.asarray(psi)):
             nearest = dh.wrap(psi)
         else:
-            nearest = dh.wrap(ends[np.argmin(np.abs(dh.wrap(ends - psi)))])
+            # the nearest end; of two as near (to 1e-9 rad), the lower pitch
+            ends = dh.wrap(ends)
+            gap = np.abs(dh.wrap(ends - psi))
+            near = gap <= gap.min() + 1e-9
+            nearest = ends[near].min()
     else:
         nearest = np.nan
     return IKExplanation(

@@ -12,6 +12,10 @@ over every slider state at build time and the page picks among the results.
 Sliders are in whole degrees, with limits that are multiples of the step so the browser's
 snapping never moves a value. A panel redraws through ``interactive_output``; the first
 drawing is made when the panel is built, so the static book shows it.
+
+Every control changes the picture in every state it can reach, or the picture says why not:
+a text at its foot (:func:`explain` in the live figure, the ``.explain`` group of the SVG)
+says why a target or a pose is out of reach, or that a planner does not use the range.
 """
 
 import html
@@ -286,8 +290,13 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
 def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
     """Sliders for a target point (x, y, z) [m] and pitch [deg] that draw every IK solution.
 
-    Solutions within the joint limits are drawn solid, the others dashed and pale; with no
-    solution the panel says the target is out of reach. Returns the :class:`Panel`.
+    Solutions within the joint limits are drawn solid, the others dashed and pale; the
+    commanded approach is an arrow at the target in every state. Where no solution is
+    within the limits the picture says why (:func:`ik_figure`, from
+    :func:`lib.lynxmotion.ik_explain`): out of reach, the wrist centres and the circle the
+    links reach, with the pitches that would reach the point; else the joints whose limits
+    exclude each solution; and the slider's pitches that reach it within the limits.
+    Returns the :class:`Panel`.
     """
     controls = [
         Control("x", "x [m]", target[0], -0.3, 0.3, 0.005, digits=3),
@@ -464,7 +473,8 @@ def parallel_lines(robot, pose):
 def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
     """Sliders x, y [mm], alpha [deg] and a working-mode menu that redraw the planar 3-RRR.
 
-    A pose out of reach draws the base alone and names the legs that cannot reach it.
+    A pose out of reach draws the base and the platform's joints, and for each leg that
+    cannot reach, the ring its base joint reaches and why (:func:`parallel_lines`).
     Returns the :class:`Panel` to display.
     """
     robot = robot or parallel.Planar3RRR()
@@ -638,14 +648,23 @@ def _bug_scene(scene, result, safety=0.1):
     return [world, stretches]
 
 
-def _bug_notes(planner, sensor_range):
-    """What the bug panel writes on its picture about the range R: its circle about the
-    start (Tangent Bug), or that the planner does not use it (Bug1 and Bug2)."""
+def _bug_notes(planner, sensor_range, scene, result):
+    """What the bug panel writes on its picture about the controls that may change nothing:
+    the range R (its circle about the start for Tangent Bug; Bug1 and Bug2 do not use it),
+    and, when the straight segment to the goal is free, that every planner takes it."""
+    radius = float(sensor_range)
     if planner != "Tangent Bug":
-        return [f"{planner} senses by touch: the range R changes nothing"]
-    if np.isfinite(float(sensor_range)):
-        return [f"dotted: the sensing range R = {sensor_range} about the start"]
-    return ["range R = inf: the sensor sees every obstacle in its line of sight"]
+        notes = [f"{planner} senses by touch: the range R changes nothing"]
+    elif radius == 0:
+        notes = ["range R = 0: Tangent Bug senses by touch"]
+    elif np.isfinite(radius):
+        notes = [f"dotted: the sensing range R = {sensor_range} about the start"]
+    else:
+        notes = ["range R = inf: the sensor sees every obstacle in its line of sight"]
+    straight = np.linalg.norm(np.subtract(scene.goal, scene.start))
+    if result.status == "reached" and abs(result.length - straight) <= 1e-9 * max(straight, 1):
+        notes.append("the segment to the goal is free: every planner takes it")
+    return notes
 
 
 def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"):
@@ -667,7 +686,8 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
     ]
     live = menus + [
         Control("sensor_range", "range R", sensor_range, kind="choice", options=RANGES),
-        Control("step", "step", step, 0.02, 0.2, 0.01, digits=2),
+        # the planners need a step of at most the safety distance (0.1) the panel draws
+        Control("step", "step", step, 0.02, 0.1, 0.01, digits=2),
     ]
     near = min(STATIC_STEPS, key=lambda s: abs(float(s) - step))
     static = menus + [live[2], Control("step", "step", near, kind="choice", options=STATIC_STEPS)]
@@ -679,7 +699,7 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
         plotting.draw_path(ax, result)
         plotting.mode_legend(ax, loc="lower right")
         ax.set_title(_title(planner, result), fontsize=10)
-        if planner == "Tangent Bug" and np.isfinite(float(sensor_range)):
+        if planner == "Tangent Bug" and 0 < float(sensor_range) < np.inf:
             t = np.linspace(0, 2 * np.pi, 121)
             ax.plot(
                 *(
@@ -690,7 +710,7 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
                 ls=":",
                 lw=1,
             )
-        explain(fig, _bug_notes(planner, sensor_range))
+        explain(fig, _bug_notes(planner, sensor_range, scene, result))
         return fig
 
     runs = {}
@@ -703,7 +723,7 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
             runs[key] = _run(*key)
         found, result = runs[key]
         layers = _bug_scene(found, result)
-        if planner == "Tangent Bug" and np.isfinite(float(sensor_range)):
+        if planner == "Tangent Bug" and 0 < float(sensor_range) < np.inf:
             t = np.linspace(0, 2 * np.pi, 61)
             ring = np.asarray(found.start)[None, :] + float(sensor_range) * np.stack(
                 [np.cos(t), np.sin(t)], axis=1
@@ -719,7 +739,11 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
                 ]
             )
         title = _title(planner, result)
-        return layers, html.escape(title), [title, *_bug_notes(planner, sensor_range)]
+        return (
+            layers,
+            html.escape(title),
+            [title, *_bug_notes(planner, sensor_range, found, result)],
+        )
 
     points = np.vstack(
         [

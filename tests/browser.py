@@ -26,6 +26,7 @@ import sys
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
+import browser_panels
 import numpy as np
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from playwright.sync_api import sync_playwright
@@ -164,6 +165,7 @@ def check(browser, path, build, shots):
     name = str(path.relative_to(build)).replace("/", "_").removesuffix(".html")
     panels, panel_problems = check_panels(page, name, shots, PANEL_RNG)
     panel_problems += images_without_alt(page)
+    panel_problems += browser_panels.check(page)  # labels, answers, the IK explanation
     module, module_problems = check_module(page)
     page_has_module = page.evaluate("() => !!window.bookPanels")
     page.screenshot(path=shots / f"{name}.png", full_page=True)

@@ -66,23 +66,44 @@ PANELS = {
     "ik": lambda: widgets.ik_panel(target=(0.1, 0.0, 0.35), pitch_deg=10),
     "blend": lambda: widgets.blend_panel(),
     "parallel": lambda: widgets.parallel_panel(),
+    "bug": lambda: widgets.bug_panel(),
 }
+#: random states per panel besides the first (the bug panel runs a planner per drawing)
+RANDOM_STATES = {"arm": 2, "ik": 3, "blend": 3, "parallel": 3, "bug": 0}
+
+
+@pytest.fixture(scope="module")
+def bug_panel():
+    panel = widgets.bug_panel()
+    plt.close("all")
+    return panel
 
 
 @pytest.mark.parametrize("name", sorted(PANELS))
-def test_every_control_changes_the_picture_or_the_picture_says_why(name):
-    panel = PANELS[name]()
+def test_every_control_changes_the_picture_or_the_picture_says_why(name, bug_panel):
+    panel = bug_panel if name == "bug" else PANELS[name]()
     plt.close("all")
     rng = np.random.default_rng(7)
-    silent = []
-    for state in _states(panel, rng, 3):
+    seen = {}
+
+    def picture(state):
+        key = tuple(sorted(state.items()))
+        if key not in seen:
+            seen[key] = _picture(panel.draw(**state))
+        return seen[key]
+
+    silent, moves = [], 0
+    for state in _states(panel, rng, RANDOM_STATES[name]):
         for c in panel.controls:
-            for value in _values(c) if c.kind != "slider" else [c.lo, state[c.name], c.hi]:
+            values = _values(c) if c.kind != "slider" else [c.lo, state[c.name], c.hi]
+            for value in dict.fromkeys(values):
                 here = {**state, c.name: value}
                 there = {**here, c.name: _neighbour(c, value)}
-                (a, why_a), (b, why_b) = _picture(panel.draw(**here)), _picture(panel.draw(**there))
+                (a, why_a), (b, why_b) = picture(here), picture(there)
+                moves += 1
                 if a == b and not (why_a and why_b):
                     silent.append((c.name, here, there[c.name]))
+    assert moves >= 2 * len(panel.controls)
     assert not silent, f"{len(silent)} moves changed nothing unexplained: {silent[:3]}"
 
 
@@ -100,9 +121,8 @@ def test_ik_panel_out_of_reach_draws_the_reason_and_moves_with_the_pitch():
     plt.close("all")
 
 
-def test_bug_panel_says_the_range_does_nothing_for_planners_that_touch():
-    panel = widgets.bug_panel()
-    plt.close("all")
+def test_bug_panel_says_the_range_does_nothing_for_planners_that_touch(bug_panel):
+    panel = bug_panel
     # Bug2 does not use the range: the picture says so in both states
     for r in ("1", "inf"):
         _, explained = _picture(panel.draw(world="trap", planner="Bug2", sensor_range=r, step=0.05))
@@ -111,11 +131,17 @@ def test_bug_panel_says_the_range_does_nothing_for_planners_that_touch():
     b, _ = _picture(panel.draw(world="trap", planner="Tangent Bug", sensor_range="2", step=0.05))
     assert a != b
     assert "senses by touch" in panel.static_html
+    # in a world with nothing in the way every planner draws the same path, and says why
+    for planner in widgets.PLANNER_MENU:
+        fig = panel.draw(world="empty", planner=planner, sensor_range="1", step=0.05)
+        text = " ".join(t.get_text() for t in fig.texts if t.get_gid() == widgets.EXPLAIN)
+        assert "every planner takes it" in text
+        plt.close(fig)
 
 
-def test_every_live_and_static_control_has_a_visible_label():
-    for make in (*PANELS.values(), widgets.bug_panel):
-        panel = make()
+def test_every_live_and_static_control_has_a_visible_label(bug_panel):
+    for name, make in PANELS.items():
+        panel = bug_panel if name == "bug" else make()
         plt.close("all")
         assert all(c.description.strip() for c in panel.children[0].children)
         idents = re.findall(r'<(?:input|select)[^>]* id="([^"]+)"', panel.static_html)

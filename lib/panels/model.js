@@ -226,11 +226,10 @@ export function ikExplain(p, psi) {
     if (onArcs(arcs, psi)) nearest = wrap(psi);
     else {
       const ends = [...arcs.map(a => a[0]), ...arcs.map(a => a[1])];
-      let best = Infinity;
-      for (const e of ends) {
-        const gap = Math.abs(wrap(e - psi));
-        if (gap < best) { best = gap; nearest = wrap(e); }
-      }
+      // the nearest end; of two as near (to 1e-9 rad), the lower pitch
+      const gaps = ends.map(e => Math.abs(wrap(wrap(e) - psi)));
+      const best = Math.min(...gaps);
+      nearest = Math.min(...ends.map(wrap).filter((e, k) => gaps[k] <= best + 1e-9));
     }
   }
   const reach = [Math.abs(ARM.a3 - ARM.a4), ARM.a3 + ARM.a4];

@@ -196,7 +196,7 @@ function ikPanel(v) {
     + `) deg, ${s.inside ? "within the limits" : "outside the limits (dashed)"}</li>`);
   readout.innerHTML = `${head}<ul>${rows.join("")}</ul>`
     + `<span hidden data-value="reason">${why.reason}</span>`
-    + (lines.length ? `<p class="explain-text">${lines.join(" ")}</p>` : "");
+    + (lines.length ? `<p class="explain-text">${lines.map(l => l.replace(/[;:]$/, "")).join("; ")}</p>` : "");
 }
 
 // ---------------------------------------------------------------- plots in 2-D
@@ -282,7 +282,7 @@ function parallelPanel(v) {
     lines.push("(the working mode chooses among solutions: here there are none)");
     explainText(lines);
     readout.innerHTML = `out of reach: leg(s) <span data-value="legs">${bad.join(", ")}</span>`
-      + ` cannot reach the platform <p class="explain-text">${lines.join(" ")}</p>`;
+      + ` cannot reach the platform <p class="explain-text">${lines.join("; ")}</p>`;
     return;
   }
   el("polygon", { points: pts(legs.map(l => map(l.platform))), fill: "#bbb", stroke: "#333",
