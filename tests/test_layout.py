@@ -99,6 +99,18 @@ BUG_ROOMS = {
 }
 
 
+# the rooms of lib/plotting, drawing by subject: each module draws with matplotlib what one
+# math room computes, and the subjects share only the player
+PLOTTING_ROOMS = {
+    "plotting/__init__": {"lib.plotting.*"},
+    "plotting/player": {"re", "html", "matplotlib", "IPython"},
+    "plotting/arm": {"numpy", "matplotlib", "lib.lynxmotion", "lib.plotting.player"},
+    "plotting/parallel": {"numpy", "matplotlib", "lib.parallel", "lib.plotting.player"},
+    "plotting/bug": {"numpy", "matplotlib", "lib.bug", "lib.plotting.player"},
+    "plotting/flowchart": {"textwrap", "numpy", "matplotlib"},
+}
+
+
 def allowed(found, room):
     wild = {r[:-1] for r in room if r.endswith(".*")}
     return {m for m in found if m not in room and not any(m.startswith(w) for w in wild)}
@@ -137,7 +149,7 @@ def test_math_module_does_not_import_matplotlib(module):
     assert out.stdout.strip() == "", f"{module} imports {out.stdout.strip()}"
 
 
-DRAWING = {"lib.plotting", "lib.widgets"}
+DRAWING = {"lib.plotting", "lib.widgets"}  # and every module of the plotting package
 
 
 def test_every_math_module_imports_without_matplotlib_and_ipywidgets():
@@ -151,7 +163,7 @@ import lib
 names = sorted(m.name for m in pkgutil.walk_packages(lib.__path__, "lib."))
 failed = []
 for name in names:
-    if name in DRAWING:
+    if name in DRAWING or name.startswith("lib.plotting."):
         continue
     try:
         importlib.import_module(name)
@@ -217,3 +229,14 @@ def test_the_private_import_check_sees_one():
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
         f.write("from lib.bug.sensor import _edge_table\nfrom lib.bug import scan\n")
     assert private_imports(Path(f.name)) == [("lib.bug.sensor", "_edge_table")]
+
+
+def test_every_module_of_the_plotting_package_has_a_room():
+    present = {f"plotting/{p.stem}" for p in (LIB / "plotting").glob("*.py")}
+    assert present == set(PLOTTING_ROOMS), sorted(present ^ set(PLOTTING_ROOMS))
+
+
+@pytest.mark.parametrize("name", sorted(PLOTTING_ROOMS))
+def test_plotting_module_imports_only_its_rooms(name):
+    extra = allowed(imports_of(name), PLOTTING_ROOMS[name])
+    assert not extra, f"lib/{name}.py imports {sorted(extra)}"

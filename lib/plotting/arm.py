@@ -1,0 +1,380 @@
+"""Drawing the AL5B arm: its links and frames, configurations, obstacles (spheres), the
+sampled workspace, solution-count maps, time profiles and gripper paths, and its animations.
+
+Drawing functions take an axis and return their artists, so an animation or a slider can move
+them in place; they never call ``plt.figure`` or ``plt.show``. Every ``*_figure`` helper makes
+a whole figure and returns ``(fig, axes)``: its axis, or an array of its axes.
+
+>>> fig, ax = arm_figure(np.radians([0, 90, 0, -90, 0]))
+>>> links = ax.lines[0].get_data_3d()  # the chain through the six frame origins
+>>> np.round(links[2], 12).tolist()
+[0.0, 0.1, 0.1, 0.2, 0.3, 0.4]
+>>> plt.close(fig)
+"""
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from lib import lynxmotion
+from lib.plotting.player import Animation
+
+AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
+ARM_COLOUR = "0.25"
+REACH = lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5  # from the shoulder [m]
+
+
+def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60, zoom=1.15):
+    """Fix limits, equal aspect, labels and view of a 3-D axis for the AL5B."""
+    ax.set_xlim(-reach, reach)
+    ax.set_ylim(-reach, reach)
+    ax.set_zlim(z_min, lynxmotion.D1 + reach)
+    ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach - z_min), zoom=zoom)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.view_init(elev=elev, azim=azim)
+    return ax
+
+
+def _triad_segments(T, length):
+    origin = T[:3, 3]
+    return [(origin, origin + length * T[:3, k]) for k in range(3)]
+
+
+def draw_frame(ax, T, label=None, *, length=0.04, label_offset=(0.0, 0.0, 0.0)):
+    """Draw frame ``T`` (4x4) as an x/y/z triad (red, green, blue) with an optional label.
+
+    Returns the list of artists: three lines, then the label text if any.
+    """
+    artists = []
+    for (p0, p1), colour in zip(_triad_segments(T, length), AXIS_COLOURS, strict=True):
+        (line,) = ax.plot(*np.stack([p0, p1]).T, color=colour, lw=1.5)
+        artists.append(line)
+    if label is not None:
+        x, y, z = T[:3, 3] + np.asarray(label_offset)
+        artists.append(ax.text(x, y, z, label, fontsize=8))
+    return artists
+
+
+def _move_frame(artists, T, length, label_offset):
+    for line, (p0, p1) in zip(artists[:3], _triad_segments(T, length), strict=True):
+        line.set_data_3d(*np.stack([p0, p1]).T)
+    if len(artists) > 3:
+        x, y, z = T[:3, 3] + np.asarray(label_offset)
+        artists[3].set_position((x, y))
+        artists[3].set_3d_properties(z, None)
+
+
+def _label_offsets(F):
+    # frames 1 and 2 share the shoulder: lift the label of frame 2 so both can be read
+    offsets = np.zeros((len(F), 3))
+    offsets[:, 2] = 0.01
+    offsets[2, 2] = 0.035
+    return offsets
+
+
+def draw_arm(ax, q, *, show_frames=True, frame_length=0.04, colour=ARM_COLOUR, alpha=1.0):
+    """Draw the AL5B at joint angles ``q`` (5,) [rad] on a 3-D axis.
+
+    The links are the segments between consecutive frame origins (base column, upper arm,
+    forearm, wrist to gripper point). With ``show_frames`` every frame {0}..{5} is drawn as a
+    labelled triad.
+
+    Returns
+    -------
+    dict
+        ``"links"`` (Line3D), ``"frames"`` (list of artist lists, one per frame, or empty),
+        ``"frame_length"``; pass it to :func:`update_arm` to move the arm.
+    """
+    F = lynxmotion.frames(q)
+    origins = F[:, :3, 3]
+    (links,) = ax.plot(
+        *origins.T,
+        "-o",
+        color=colour,
+        lw=4,
+        ms=6,
+        alpha=alpha,
+        markerfacecolor="white",
+        solid_capstyle="round",
+    )
+    triads = []
+    if show_frames:
+        offsets = _label_offsets(F)
+        for i, T in enumerate(F):
+            triads.append(
+                draw_frame(ax, T, f"{{{i}}}", length=frame_length, label_offset=offsets[i])
+            )
+    return {"links": links, "frames": triads, "frame_length": frame_length}
+
+
+def update_arm(artists, q):
+    """Move an arm drawn by :func:`draw_arm` to joint angles ``q`` (5,) [rad], in place."""
+    F = lynxmotion.frames(q)
+    artists["links"].set_data_3d(*F[:, :3, 3].T)
+    offsets = _label_offsets(F)
+    for i, triad in enumerate(artists["frames"]):
+        _move_frame(triad, F[i], artists["frame_length"], offsets[i])
+    return artists
+
+
+def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), **view):
+    """A figure of the arm at ``q`` (5,) [rad], frames drawn; returns ``(fig, ax)``."""
+    fig = plt.figure(figsize=figsize)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    draw_arm(ax, q, show_frames=show_frames)
+    if title:
+        ax.set_title(title)
+    return fig, ax
+
+
+def configurations_figure(
+    qs, labels, *, faded=None, label_at="tool", figsize=(6.0, 5.0), title=None, **view
+):
+    """Several arm configurations ``qs`` (k, 5) [rad] overlaid and labelled.
+
+    ``faded`` (k,) bool draws the marked ones dashed and pale (say, outside the joint limits);
+    ``label_at`` is ``"tool"`` or ``"elbow"``, where each label is written, or ``"legend"``.
+    """
+    qs = np.asarray(qs, dtype=float).reshape(-1, lynxmotion.N_JOINTS)
+    faded = np.zeros(len(qs), dtype=bool) if faded is None else np.asarray(faded, dtype=bool)
+    fig = plt.figure(figsize=figsize)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(len(qs), 1)))
+    for q, label, colour, pale in zip(qs, labels, colours, faded, strict=True):
+        artists = draw_arm(ax, q, show_frames=False, colour=colour, alpha=0.35 if pale else 1.0)
+        if pale:
+            artists["links"].set_linestyle("--")
+        if label_at == "legend":
+            artists["links"].set_label(label)
+            continue
+        where = lynxmotion.frames(q)[3 if label_at == "elbow" else 5, :3, 3]
+        ax.text(*where + [0.0, 0.0, 0.015], label, fontsize=8, color=colour)
+    if label_at == "legend" and len(qs):
+        ax.legend(loc="upper left", fontsize=8)
+    if title:
+        ax.set_title(title, fontsize=10)
+    return fig, ax
+
+
+def draw_spheres(ax, spheres, *, colour="tab:red", alpha=0.35):
+    """Draw spheres (objects with ``centre`` and ``radius``) on a 3-D axis; returns artists."""
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 24), np.linspace(0, np.pi, 12))
+    artists = []
+    for sp in spheres:
+        c, r = np.asarray(sp.centre), sp.radius
+        artists.append(
+            ax.plot_surface(
+                c[0] + r * np.cos(u) * np.sin(v),
+                c[1] + r * np.sin(u) * np.sin(v),
+                c[2] + r * np.cos(v),
+                color=colour,
+                alpha=alpha,
+                linewidth=0,
+            )
+        )
+    return artists
+
+
+def animate_arm(
+    q_path,
+    *,
+    show_frames=False,
+    trail=True,
+    interval=80,
+    figsize=(5.4, 5.0),
+    dpi=72,
+    title=None,
+    spheres=(),
+    guide=None,
+    **view,
+):
+    """Animate the arm along joint vectors ``q_path`` (frames, 5) [rad].
+
+    The tool point leaves a trail when ``trail`` is set; ``spheres`` are drawn as obstacles and
+    ``guide`` (k, 3), if given, as a dashed line (say, the planned path). Returns the
+    ``FuncAnimation``; show it with :func:`animation_html`.
+    """
+    q_path = np.asarray(q_path, dtype=float)
+    fig = plt.figure(figsize=figsize, dpi=dpi)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    if title:
+        ax.set_title(title, fontsize=10)
+    draw_spheres(ax, spheres)
+    if guide is not None:
+        ax.plot(*np.asarray(guide).T, "--", color="0.5", lw=1)
+    artists = draw_arm(ax, q_path[0], show_frames=show_frames)
+    tool = lynxmotion.position(q_path)
+    (path_line,) = ax.plot([], [], [], color="tab:orange", lw=1.5)
+
+    def step(k):
+        update_arm(artists, q_path[k])
+        if trail:
+            path_line.set_data_3d(*tool[: k + 1].T)
+        return [artists["links"], path_line]
+
+    fig.tight_layout()
+    anim = Animation(fig, step, frames=len(q_path), interval=interval, blit=False)
+    anim.alt = (
+        f"Animation of the AL5B arm through {len(q_path)} postures"
+        + (f" ({title})" if title else "")
+        + (", the gripper point leaving an orange trail" if trail else "")
+        + (f", past {len(spheres)} sphere obstacles" if len(spheres) else "")
+        + (", the planned path dashed" if guide is not None else "")
+    )
+    return anim
+
+
+def _arm_plane(points, q1):
+    """Signed distance from the base axis within each point's arm plane, and height."""
+    rho = np.cos(q1) * points[:, 0] + np.sin(q1) * points[:, 1]
+    return rho, points[:, 2]
+
+
+def workspace_figure(points, q, *, figsize=(14.0, 4.6), s=0.3):
+    """The sampled workspace: 3-D scatter, top view (x-y) and side section in the arm plane.
+
+    ``points`` (N, 3) [m] are the tool positions of the configurations ``q`` (N, 5) [rad]; the
+    section plots every point in its own arm plane (distance from the base axis along
+    ``(cos q1, sin q1)`` against height), coloured by q1.
+    """
+    fig = plt.figure(figsize=figsize, layout="constrained")
+    fig.get_layout_engine().set(wspace=0.08)
+    grid = fig.add_gridspec(1, 3, width_ratios=(1.15, 1.0, 1.0))
+    q1 = np.degrees(q[:, 0])
+    z_min = min(0.0, points[:, 2].min())
+    ax3 = setup_arm_axes(fig.add_subplot(grid[0], projection="3d"), z_min=z_min, elev=30, azim=-50)
+    ax3.scatter(*points[::2].T, c=q1[::2], s=1.0, cmap="coolwarm", alpha=0.5, linewidths=0)
+    ax3.set_title("3-D view")
+    ax_top = fig.add_subplot(grid[1])
+    sc = ax_top.scatter(points[:, 0], points[:, 1], c=q1, s=s, cmap="coolwarm", linewidths=0)
+    ax_top.set(aspect="equal", xlabel="x [m]", ylabel="y [m]", title="top view")
+    ax_side = fig.add_subplot(grid[2])
+    rho, z = _arm_plane(points, q[:, 0])
+    ax_side.scatter(rho, z, s=s, c="k", alpha=0.3, linewidths=0)
+    ax_side.plot([0, 0], [0, lynxmotion.D1], color=ARM_COLOUR, lw=4)
+    ax_side.set(
+        aspect="equal",
+        xlabel="along the arm plane, from the base axis [m]",
+        ylabel="z [m]",
+        title="section in the arm plane",
+    )
+    fig.colorbar(sc, ax=ax_side, label="q1 [deg]", shrink=0.8)
+    return fig, np.array([ax3, ax_top, ax_side])
+
+
+def animate_workspace_sweep(points, q, *, interval=250, figsize=(5.4, 5.0), dpi=72, thin=3):
+    """Animate the workspace filling in as q1 sweeps its range: one frame per sampled q1.
+
+    The section at the current q1 is drawn in full (red); of the sections already swept, every
+    ``thin``-th point (grey), which keeps the drawing fast and readable.
+    """
+    q1_values = np.unique(q[:, 0])
+    fig = plt.figure(figsize=figsize, dpi=dpi)
+    ax = setup_arm_axes(
+        fig.add_subplot(projection="3d"), z_min=min(0.0, points[:, 2].min()), elev=30, azim=-50
+    )
+    # no depth shading: one colour per set, so a frame does not recolour every point
+    done = ax.scatter([], [], [], s=1.0, color="0.45", alpha=0.35, linewidths=0, depthshade=False)
+    current = ax.scatter([], [], [], s=2.0, color="tab:red", linewidths=0, depthshade=False)
+    title = fig.text(0.5, 0.94, "", ha="center", fontsize=10)
+    every = np.zeros(len(q), dtype=bool)
+    every[::thin] = True
+
+    def step(k):
+        now = np.isclose(q[:, 0], q1_values[k])
+        before = (q[:, 0] < q1_values[k]) & ~now & every
+        done._offsets3d = tuple(points[before].T)
+        current._offsets3d = tuple(points[now].T)
+        title.set_text(f"q1 = {np.degrees(q1_values[k]):6.1f} deg")
+        return [done, current, title]
+
+    fig.tight_layout()
+    anim = Animation(fig, step, frames=len(q1_values), interval=interval, blit=False)
+    anim.alt = (
+        "Animation of the sampled workspace filling in as the waist angle q1 sweeps its "
+        f"range in {len(q1_values)} steps: the section at the current q1 in red, the "
+        "sections already swept in grey"
+    )
+    return anim
+
+
+COUNT_COLOURS = ("0.92", "#fdd49e", "#fc8d59", "#d7301f", "#7f0000")
+
+
+def count_map(ax, counts, extent, *, title="", xlabel="x [m]", ylabel="z [m]"):
+    """Draw a map of solution counts (integers 0..4) over a rectangle ``extent``.
+
+    ``counts`` is (rows, columns) with rows along the vertical axis; returns the image.
+    """
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+
+    cmap = ListedColormap(COUNT_COLOURS)
+    norm = BoundaryNorm(np.arange(-0.5, 5.0), cmap.N)
+    image = ax.imshow(
+        counts,
+        origin="lower",
+        extent=extent,
+        cmap=cmap,
+        norm=norm,
+        interpolation="nearest",
+        aspect="equal",
+    )
+    ax.plot([0, 0], [0, lynxmotion.D1], color=ARM_COLOUR, lw=3)  # the base column
+    ax.set(title=title, xlabel=xlabel, ylabel=ylabel)
+    return image
+
+
+def count_maps_figure(maps, *, figsize=None):
+    """Several :func:`count_map` panels side by side, with one colour key.
+
+    ``maps`` is a list of dicts with keys ``counts``, ``extent``, ``title`` and optionally
+    ``xlabel``.
+    """
+    n = len(maps)
+    fig, axes = plt.subplots(1, n, figsize=figsize or (4.6 * n + 1.0, 4.6), layout="constrained")
+    axes = np.atleast_1d(axes)
+    for ax, m in zip(axes, maps, strict=True):
+        image = count_map(
+            ax, m["counts"], m["extent"], title=m["title"], xlabel=m.get("xlabel", "x [m]")
+        )
+    fig.colorbar(image, ax=list(axes), ticks=range(5), label="number of solutions", shrink=0.85)
+    return fig, axes
+
+
+def profiles_figure(t, q, qd, qdd, *, via_times=(), labels=None, title=None, units="deg"):
+    """Position, velocity and acceleration against time, one line per column, stacked.
+
+    ``q``, ``qd``, ``qdd`` are (M, n) in radians (shown in degrees when ``units="deg"``) or
+    any unit (``units`` is then its name); dotted lines mark ``via_times``.
+    """
+    scale = np.degrees(1.0) if units == "deg" else 1.0
+    fig, axes = plt.subplots(3, 1, figsize=(8.0, 6.5), sharex=True, layout="constrained")
+    names = [f"position [{units}]", f"velocity [{units}/s]", f"acceleration [{units}/s²]"]
+    for ax, values, name in zip(axes, (q, qd, qdd), names, strict=True):
+        lines = ax.plot(t, np.asarray(values) * scale)
+        for tv in via_times:
+            ax.axvline(tv, color="0.7", lw=0.8, ls=":")
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.3)
+    if labels:
+        axes[0].legend(lines, labels, ncol=len(labels), fontsize=8, loc="upper right")
+    axes[-1].set_xlabel("t [s]")
+    if title:
+        axes[0].set_title(title)
+    return fig, axes
+
+
+def paths_figure(paths, corners, *, spheres=(), figsize=(6.5, 5.5), **view):
+    """Gripper paths in 3-D: ``paths`` maps a label to an (M, 3) array; ``corners`` (K, 3)
+    are marked and joined by dashed straight lines."""
+    fig = plt.figure(figsize=figsize)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    corners = np.asarray(corners)
+    ax.plot(*corners.T, "k--", lw=0.8, label="straight lines")
+    ax.scatter(*corners.T, color="k", s=15)
+    for label, p in paths.items():
+        ax.plot(*np.asarray(p).T, lw=1.8, label=label)
+    draw_spheres(ax, spheres)
+    ax.legend(loc="upper left", fontsize=8)
+    return fig, ax
