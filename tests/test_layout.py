@@ -104,10 +104,18 @@ BUG_ROOMS = {
 PLOTTING_ROOMS = {
     "plotting/__init__": {"lib.plotting.*"},
     "plotting/player": {"re", "html", "matplotlib", "IPython"},
-    "plotting/arm": {"numpy", "matplotlib", "lib.lynxmotion", "lib.plotting.player"},
+    "plotting/arm": {
+        "textwrap",
+        "numpy",
+        "matplotlib",
+        "mpl_toolkits",
+        "lib.lynxmotion",
+        "lib.plotting.player",
+    },
     "plotting/parallel": {"numpy", "matplotlib", "lib.parallel", "lib.plotting.player"},
     "plotting/bug": {"numpy", "matplotlib", "lib.bug", "lib.plotting.player"},
-    "plotting/flowchart": {"textwrap", "numpy", "matplotlib"},
+    "plotting/flowchart": {"textwrap", "numpy", "matplotlib", "lib.plotting.style"},
+    "plotting/style": {"matplotlib"},
 }
 
 

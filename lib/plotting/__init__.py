@@ -5,7 +5,9 @@ rooms of lib; this package only draws.
 - :mod:`lib.plotting.parallel`: the planar 3-RRR robot, its modes, workspaces, singularities;
 - :mod:`lib.plotting.bug`: bug worlds, range scans, planners' paths, grids of runs;
 - :mod:`lib.plotting.flowchart`: flowcharts of algorithms;
-- :mod:`lib.plotting.player`: the animations and their HTML player.
+- :mod:`lib.plotting.player`: the animations and their HTML player;
+- :mod:`lib.plotting.style`: the book's one figure style, which importing this package makes
+  matplotlib's settings, for lib's figures and the notebooks' own alike.
 
 Drawing functions take an axis and return their artists, so an animation or a slider can move
 them in place; they never call ``plt.figure`` or ``plt.show``. Every name is re-exported here,
@@ -65,8 +67,14 @@ from lib.plotting.player import (
     Animation,
     animation_html,
 )
+from lib.plotting.style import apply as _apply_style
+
+# the book's figure style, for every figure made from here on (lib's and the notebooks'); the
+# import above also makes the module ``style`` an attribute of this package
+_apply_style()
 
 __all__ = [
+    "style",
     "Animation",
     "animation_html",
     "AXIS_COLOURS",

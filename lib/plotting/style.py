@@ -1,0 +1,88 @@
+"""The book's one figure style: text that shows on the page at least at the size of its
+footnotes, few ticks, legends off the data, the same colours everywhere.
+
+The page scales an image down to its column and never up. The column is ``COLUMN_PX`` wide
+in a 1280 px window (sphinx-book-theme, measured in Chromium; ``PHONE_COLUMN_PX`` in a
+390 px one), and the body's text is 16 px. A figure ``W`` inches wide saved at ``dpi``
+(trimmed by the inline backend's ``bbox_inches="tight"``) is ``W * dpi`` pixels, so a font of
+``s`` points shows at
+
+    s * dpi / 72 * min(1, COLUMN_PX / (W * dpi)) = s / 72 * min(dpi, COLUMN_PX / W)  px,
+
+which does not depend on the dpi once the figure is wider than the column (6.88 in at 100
+dpi). :func:`fontsize` inverts it. The smallest text the style sets is ``TEXT_PX``, a pixel
+above ``FOOTNOTE_PX`` (the page's footnotes, the least a reader should have to read), since
+what sticks out of the axes widens the trimmed image a little.
+
+How it applies: importing :mod:`lib.plotting` updates matplotlib's ``rcParams`` with
+:data:`RC`, once. ``RC`` registers :func:`fit_fonts` as a ``figure.hooks`` entry, which
+pyplot calls on every figure it creates, lib's and the notebooks' own ``plt.subplots``
+alike: it sets ``font.size`` for that figure's width, so the axes, ticks, titles and legends
+then created in it show at ``TEXT_PX`` or more. (Every other text size of ``RC`` is relative,
+"medium" or "large", to that size.) Fonts therefore follow the figure made last; a text added
+to an older figure after a newer one was made takes the newer one's size.
+
+>>> round(fontsize(6.0), 2), round(fontsize(10.0), 2)  # points: narrow, and wider than the column
+(9.36, 13.6)
+"""
+
+import matplotlib
+
+COLUMN_PX = 688  # the column's width in a 1280 px window [px]
+PHONE_COLUMN_PX = 358  # and in a 390 px one [px]
+FOOTNOTE_PX = 12  # the smallest text a reader should have to read [px]
+TEXT_PX = 13  # the smallest text the style sets [px]
+DPI = 100  # the inline backend's figure dpi
+
+#: The book's colours, in matplotlib's tab10 order: every subject takes its colours from here
+#: (modes, legs, the frames' axes, the notebooks' own lines by the default cycle).
+COLOURS = (
+    "tab:blue",
+    "tab:orange",
+    "tab:green",
+    "tab:red",
+    "tab:purple",
+    "tab:brown",
+    "tab:pink",
+    "tab:gray",
+    "tab:olive",
+    "tab:cyan",
+)
+
+
+def fontsize(width_in, dpi=DPI, *, px=TEXT_PX, column_px=COLUMN_PX):
+    """The font size [pt] that shows at ``px`` CSS pixels on the page in a figure ``width_in``
+    inches wide, saved at ``dpi``, once the image is scaled to fit ``column_px``."""
+    if not width_in > 0 or not dpi > 0:
+        raise ValueError(f"width_in and dpi must be positive, got {width_in!r} and {dpi!r}")
+    return px * 72.0 / min(dpi, column_px / width_in)
+
+
+def fit_fonts(fig):
+    """Set ``font.size`` for the figure ``fig``'s width (a ``figure.hooks`` entry of :data:`RC`,
+    called by pyplot on every new figure)."""
+    matplotlib.rcParams["font.size"] = fontsize(fig.get_figwidth(), fig.dpi)
+
+
+RC = {
+    "figure.dpi": DPI,
+    "savefig.dpi": "figure",
+    "figure.hooks": ["lib.plotting.style:fit_fonts"],
+    "font.size": fontsize(6.4),  # a figure of matplotlib's default width, 6.4 in
+    "axes.titlesize": "large",
+    "axes.labelsize": "medium",
+    "xtick.labelsize": "medium",
+    "ytick.labelsize": "medium",
+    "legend.fontsize": "medium",
+    "legend.title_fontsize": "medium",
+    "figure.titlesize": "large",
+    "figure.labelsize": "medium",
+    "legend.framealpha": 0.9,
+    "axes.prop_cycle": matplotlib.cycler(color=list(COLOURS)),
+    "image.cmap": "viridis",
+}
+
+
+def apply():
+    """Make :data:`RC` matplotlib's settings (done once when :mod:`lib.plotting` is imported)."""
+    matplotlib.rcParams.update(RC)
