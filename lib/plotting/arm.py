@@ -14,6 +14,7 @@ a whole figure and returns ``(fig, axes)``: its axis, or an array of its axes.
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from lib import lynxmotion
 from lib.plotting.player import Animation
@@ -29,11 +30,71 @@ def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60, zoom=1.15):
     ax.set_ylim(-reach, reach)
     ax.set_zlim(z_min, lynxmotion.D1 + reach)
     ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach - z_min), zoom=zoom)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_zlabel("z [m]")
+    for axis, name in zip((ax.xaxis, ax.yaxis, ax.zaxis), "xyz", strict=True):
+        # three ticks at most: a 3-D axis seen at a slant has little room for its labels, and
+        # the locator stays when a notebook sets closer limits afterwards
+        axis.set_major_locator(MaxNLocator(nbins=3, steps=[1, 2, 5, 10]))
+        axis.set_label_text(f"{name} [m]")
+    _pad_labels(ax, zoom)
     ax.view_init(elev=elev, azim=azim)
     return ax
+
+
+def _pad_labels(ax, zoom):
+    """Put a 3-D axis's names clear of its tick labels. mplot3d sets a name's distance from
+    the box as ``(labelpad + 21)`` "points" of the box scaled by ``zoom``, and the tick labels
+    are as large as the font: the pad that clears them at zoom 1.15 is the font size, and it
+    is scaled to keep that distance at any zoom."""
+    pad = (plt.rcParams["font.size"] + 21.0) * 1.15 / zoom - 21.0
+    ax.xaxis.labelpad = ax.yaxis.labelpad = pad
+    ax.zaxis.labelpad = pad / 2  # beside short tick labels, not under long ones
+
+
+def _display(ax, points):
+    """Pixel coordinates (k, 2) of 3-D points (k, 3) in ``ax``'s current view."""
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*np.asarray(points, dtype=float).T, ax.get_proj())
+    return ax.transData.transform(np.column_stack([x, y]))
+
+
+def _separate_labels(ax, texts, *, gap_px=2.0, tries=12):
+    """Lift 3-D labels ``texts`` (``Text3D``) that would cover one another in ``ax``'s current
+    view: from the lowest on screen up, each label that meets one already placed is raised
+    along z until it clears it. Returns the texts. Labels are moved in 3-D, so they stay with
+    their points when the view turns; call it again after a change of view or data."""
+    if len(texts) < 2:
+        return texts
+    renderer = ax.get_figure(root=True).canvas.get_renderer()
+    anchors = np.array([t.get_position_3d() for t in texts], dtype=float)
+    up = np.array([0.0, 0.0, 0.01 * np.ptp(ax.get_zlim())])
+    # a label's box relative to its anchor: the size does not depend on where it is drawn
+    offsets = []
+    for t in texts:
+        box = t.get_window_extent(renderer)
+        at = t.get_transform().transform(t.get_unitless_position())
+        offsets.append([box.x0 - at[0], box.y0 - at[1], box.x1 - at[0], box.y1 - at[1]])
+    offsets = np.array(offsets)
+    placed = []
+    for k in np.argsort(_display(ax, anchors)[:, 1]):
+        p = anchors[k].copy()
+        a, b = _display(ax, [p, p + up])
+        rate = b[1] - a[1]  # pixels up the screen per step ``up``
+        for _ in range(tries):
+            x0, y0 = _display(ax, [p])[0]
+            box = np.array([x0, y0, x0, y0]) + offsets[k]
+            hit = [
+                q
+                for q in placed
+                if min(box[2], q[2]) > max(box[0], q[0]) and min(box[3], q[3]) > max(box[1], q[1])
+            ]
+            if not hit or rate <= 0.5:
+                break
+            p = p + up * (max(q[3] for q in hit) + gap_px - box[1]) / rate
+        texts[k].set_position_3d(p)
+        x0, y0 = _display(ax, [p])[0]
+        placed.append(np.array([x0, y0, x0, y0]) + offsets[k])
+    return texts
 
 
 def _triad_segments(T, length):
@@ -52,7 +113,7 @@ def draw_frame(ax, T, label=None, *, length=0.04, label_offset=(0.0, 0.0, 0.0)):
         artists.append(line)
     if label is not None:
         x, y, z = T[:3, 3] + np.asarray(label_offset)
-        artists.append(ax.text(x, y, z, label, fontsize=8))
+        artists.append(ax.text(x, y, z, label))
     return artists
 
 
@@ -105,6 +166,7 @@ def draw_arm(ax, q, *, show_frames=True, frame_length=0.04, colour=ARM_COLOUR, a
             triads.append(
                 draw_frame(ax, T, f"{{{i}}}", length=frame_length, label_offset=offsets[i])
             )
+        _separate_labels(ax, [triad[3] for triad in triads])
     return {"links": links, "frames": triads, "frame_length": frame_length}
 
 
@@ -115,6 +177,8 @@ def update_arm(artists, q):
     offsets = _label_offsets(F)
     for i, triad in enumerate(artists["frames"]):
         _move_frame(triad, F[i], artists["frame_length"], offsets[i])
+    if artists["frames"]:
+        _separate_labels(artists["links"].axes, [triad[3] for triad in artists["frames"]])
     return artists
 
 
@@ -141,6 +205,7 @@ def configurations_figure(
     fig = plt.figure(figsize=figsize)
     ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
     colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(len(qs), 1)))
+    texts = []
     for q, label, colour, pale in zip(qs, labels, colours, faded, strict=True):
         artists = draw_arm(ax, q, show_frames=False, colour=colour, alpha=0.35 if pale else 1.0)
         if pale:
@@ -149,11 +214,12 @@ def configurations_figure(
             artists["links"].set_label(label)
             continue
         where = lynxmotion.frames(q)[3 if label_at == "elbow" else 5, :3, 3]
-        ax.text(*where + [0.0, 0.0, 0.015], label, fontsize=8, color=colour)
+        texts.append(ax.text(*where + [0.0, 0.0, 0.015], label, color=colour))
+    _separate_labels(ax, texts)
     if label_at == "legend" and len(qs):
-        ax.legend(loc="upper left", fontsize=8)
+        ax.legend(loc="upper left")
     if title:
-        ax.set_title(title, fontsize=10)
+        ax.set_title(title)
     return fig, ax
 
 
@@ -199,7 +265,7 @@ def animate_arm(
     fig = plt.figure(figsize=figsize, dpi=dpi)
     ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
     if title:
-        ax.set_title(title, fontsize=10)
+        ax.set_title(title)
     draw_spheres(ax, spheres)
     if guide is not None:
         ax.plot(*np.asarray(guide).T, "--", color="0.5", lw=1)
@@ -213,7 +279,7 @@ def animate_arm(
             path_line.set_data_3d(*tool[: k + 1].T)
         return [artists["links"], path_line]
 
-    fig.tight_layout()
+    _frame_3d(fig, ax, view.get("zoom", 1.15))
     anim = Animation(fig, step, frames=len(q_path), interval=interval, blit=False)
     anim.alt = (
         f"Animation of the AL5B arm through {len(q_path)} postures"
@@ -225,41 +291,62 @@ def animate_arm(
     return anim
 
 
+def _frame_3d(fig, ax, zoom, *, margin_px=4.0):
+    """Lay out a figure of one 3-D axis and zoom the axis out from ``zoom`` until every text
+    it draws lies inside the figure: an animation's frames are saved whole, so what runs over
+    the edge is lost. (Zooming keeps the labels' distance to the box in proportion, which
+    shrinking the axis would not: mplot3d sets it in points per size of the axis.)"""
+    fig.tight_layout()
+    renderer = fig.canvas.get_renderer()
+    aspect = [np.ptp(ax.get_xlim()), np.ptp(ax.get_ylim()), np.ptp(ax.get_zlim())]
+    for _ in range(12):
+        box = ax.get_tightbbox(renderer)
+        if min(box.x0, box.y0, fig.bbox.width - box.x1, fig.bbox.height - box.y1) >= margin_px:
+            return
+        zoom *= 0.95
+        ax.set_box_aspect(aspect, zoom=zoom)
+        _pad_labels(ax, zoom)
+
+
 def _arm_plane(points, q1):
     """Signed distance from the base axis within each point's arm plane, and height."""
     rho = np.cos(q1) * points[:, 0] + np.sin(q1) * points[:, 1]
     return rho, points[:, 2]
 
 
-def workspace_figure(points, q, *, figsize=(14.0, 4.6), s=0.3):
+def workspace_figure(points, q, *, figsize=(10.0, 4.0), s=0.3):
     """The sampled workspace: 3-D scatter, top view (x-y) and side section in the arm plane.
 
     ``points`` (N, 3) [m] are the tool positions of the configurations ``q`` (N, 5) [rad]; the
     section plots every point in its own arm plane (distance from the base axis along
-    ``(cos q1, sin q1)`` against height), coloured by q1.
+    ``(cos q1, sin q1)`` against height). The 3-D view and the top view are coloured by q1,
+    with their colour key under the top view.
     """
     fig = plt.figure(figsize=figsize, layout="constrained")
-    fig.get_layout_engine().set(wspace=0.08)
-    grid = fig.add_gridspec(1, 3, width_ratios=(1.15, 1.0, 1.0))
+    # an empty column after the 3-D view: the constrained layout does not see how far the
+    # box's z label reaches to the right, toward the top view
+    grid = fig.add_gridspec(1, 4, width_ratios=(1.2, 0.12, 1.0, 1.0))
     q1 = np.degrees(q[:, 0])
     z_min = min(0.0, points[:, 2].min())
     ax3 = setup_arm_axes(fig.add_subplot(grid[0], projection="3d"), z_min=z_min, elev=30, azim=-50)
     ax3.scatter(*points[::2].T, c=q1[::2], s=1.0, cmap="coolwarm", alpha=0.5, linewidths=0)
     ax3.set_title("3-D view")
-    ax_top = fig.add_subplot(grid[1])
+    ax_top = fig.add_subplot(grid[2])
     sc = ax_top.scatter(points[:, 0], points[:, 1], c=q1, s=s, cmap="coolwarm", linewidths=0)
     ax_top.set(aspect="equal", xlabel="x [m]", ylabel="y [m]", title="top view")
-    ax_side = fig.add_subplot(grid[2])
+    ax_side = fig.add_subplot(grid[3])
     rho, z = _arm_plane(points, q[:, 0])
     ax_side.scatter(rho, z, s=s, c="k", alpha=0.3, linewidths=0)
     ax_side.plot([0, 0], [0, lynxmotion.D1], color=ARM_COLOUR, lw=4)
     ax_side.set(
         aspect="equal",
-        xlabel="along the arm plane, from the base axis [m]",
+        xlabel="in the arm plane, from\nthe base axis [m]",
         ylabel="z [m]",
         title="section in the arm plane",
     )
-    fig.colorbar(sc, ax=ax_side, label="q1 [deg]", shrink=0.8)
+    for ax in (ax_top, ax_side):
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=4, steps=[1, 2, 5, 10]))
+    fig.colorbar(sc, ax=ax_top, label="q1 [deg]", location="bottom", shrink=0.8, aspect=15)
     return fig, np.array([ax3, ax_top, ax_side])
 
 
@@ -277,7 +364,7 @@ def animate_workspace_sweep(points, q, *, interval=250, figsize=(5.4, 5.0), dpi=
     # no depth shading: one colour per set, so a frame does not recolour every point
     done = ax.scatter([], [], [], s=1.0, color="0.45", alpha=0.35, linewidths=0, depthshade=False)
     current = ax.scatter([], [], [], s=2.0, color="tab:red", linewidths=0, depthshade=False)
-    title = fig.text(0.5, 0.94, "", ha="center", fontsize=10)
+    title = fig.text(0.5, 0.94, "", ha="center")
     every = np.zeros(len(q), dtype=bool)
     every[::thin] = True
 
@@ -289,7 +376,7 @@ def animate_workspace_sweep(points, q, *, interval=250, figsize=(5.4, 5.0), dpi=
         title.set_text(f"q1 = {np.degrees(q1_values[k]):6.1f} deg")
         return [done, current, title]
 
-    fig.tight_layout()
+    _frame_3d(fig, ax, 1.15)
     anim = Animation(fig, step, frames=len(q1_values), interval=interval, blit=False)
     anim.alt = (
         "Animation of the sampled workspace filling in as the waist angle q1 sweeps its "
@@ -329,14 +416,23 @@ def count_maps_figure(maps, *, figsize=None):
     """Several :func:`count_map` panels side by side, with one colour key.
 
     ``maps`` is a list of dicts with keys ``counts``, ``extent``, ``title`` and optionally
-    ``xlabel``.
+    ``xlabel``; a title longer than its panel is wrapped.
     """
+    import textwrap
+
     n = len(maps)
-    fig, axes = plt.subplots(1, n, figsize=figsize or (4.6 * n + 1.0, 4.6), layout="constrained")
+    fig, axes = plt.subplots(1, n, figsize=figsize or (3.3 * n + 1.2, 3.9), layout="constrained")
     axes = np.atleast_1d(axes)
+    # characters of a title that fit a panel, at the figure's title size
+    panel_pt = 72 * (fig.get_figwidth() - 1.2) / n
+    chars = max(12, int(panel_pt / (0.6 * 1.2 * plt.rcParams["font.size"])))
     for ax, m in zip(axes, maps, strict=True):
         image = count_map(
-            ax, m["counts"], m["extent"], title=m["title"], xlabel=m.get("xlabel", "x [m]")
+            ax,
+            m["counts"],
+            m["extent"],
+            title=textwrap.fill(m["title"], chars),
+            xlabel=m.get("xlabel", "x [m]"),
         )
     fig.colorbar(image, ax=list(axes), ticks=range(5), label="number of solutions", shrink=0.85)
     return fig, axes
@@ -358,7 +454,8 @@ def profiles_figure(t, q, qd, qdd, *, via_times=(), labels=None, title=None, uni
         ax.set_ylabel(name)
         ax.grid(alpha=0.3)
     if labels:
-        axes[0].legend(lines, labels, ncol=len(labels), fontsize=8, loc="upper right")
+        # beside the top panel, where it hides no curve (constrained layout makes the room)
+        axes[0].legend(lines, labels, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     axes[-1].set_xlabel("t [s]")
     if title:
         axes[0].set_title(title)
@@ -376,5 +473,5 @@ def paths_figure(paths, corners, *, spheres=(), figsize=(6.5, 5.5), **view):
     for label, p in paths.items():
         ax.plot(*np.asarray(p).T, lw=1.8, label=label)
     draw_spheres(ax, spheres)
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="upper left")
     return fig, ax
