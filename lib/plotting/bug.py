@@ -144,8 +144,12 @@ def draw_shortest(ax, shortest, *, lw=1.2):
     return line
 
 
-def mode_legend(ax, *, shortest=False, **kwargs):
-    """A legend for the mode colours and the switch markers by cause; returns it."""
+def mode_legend(ax, *, shortest=False, loc="lower left", **kwargs):
+    """A legend for the mode colours and the switch markers by cause, outside the panels so
+    that it covers no path: a legend of ``ax``'s figure, in its corner ``loc`` ("lower left",
+    "upper right", ...: below or above the panels, at that side), in as many columns as the
+    figure's width holds. Other keywords go to ``Figure.legend``. The figure takes the
+    constrained layout when it has none, which makes room for the legend; returns it."""
     from matplotlib.lines import Line2D
 
     handles = [Line2D([], [], color=c, lw=2, label=m) for m, c in MODE_COLOURS.items()]
@@ -155,7 +159,13 @@ def mode_legend(ax, *, shortest=False, **kwargs):
     ]
     if shortest:
         handles.append(Line2D([], [], color=SHORTEST_COLOUR, lw=1.2, label="shortest safe path"))
-    return ax.legend(handles=handles, fontsize=7, **kwargs)
+    fig = ax.get_figure(root=True)
+    if fig.get_layout_engine() is None:
+        fig.set_layout_engine("constrained")
+    # a column is about 18 characters of the legend's text wide, plus its handle
+    column = 13 * plt.rcParams["font.size"] / 72 + 0.6
+    kwargs.setdefault("ncols", max(1, min(len(handles), int(fig.get_figwidth() / column))))
+    return fig.legend(handles=handles, loc=f"outside {loc}", **kwargs)
 
 
 def paths_grid_figure(world, results, rows, cols, *, safety=None, shortest=None, figsize=None):
@@ -179,8 +189,7 @@ def paths_grid_figure(world, results, rows, cols, *, safety=None, shortest=None,
                 draw_shortest(ax, shortest)
             r = results[(row, col)]
             draw_path(ax, r, lw=1.4)
-            ax.set_title(f"{row}, {col}\n{r.status}: {r.length:.2f} in {r.steps} steps", fontsize=8)
-            ax.tick_params(labelsize=7)
+            ax.set_title(f"{row}, {col}\n{r.status}: {r.length:.2f} in {r.steps} steps")
     mode_legend(axes[0, 0], loc="upper left", shortest=shortest is not None)
     return fig, axes
 
@@ -209,7 +218,7 @@ def animate_bug(
         cause: ax.plot([], [], m, color="k", mfc="white", ms=4.5, mew=1.2, zorder=6)[0]
         for cause, m in CAUSE_MARKERS.items()
     }
-    title = ax.set_title("", fontsize=9)
+    title = ax.set_title("")
 
     def step(k):
         i = picks[k]

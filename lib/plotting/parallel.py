@@ -69,7 +69,6 @@ def draw_parallel(ax, robot, pose, mode=(0, 0, 0), *, labels=False, faded=False)
                 textcoords="offset points",
                 ha="center",
                 va="center",
-                fontsize=9,
             )
             for (a, b), name in (((B[i], M[i]), f"$S_{leg}$"), ((M[i], P[i]), "$L$")):
                 u = (b - a) / np.linalg.norm(b - a)
@@ -96,7 +95,6 @@ def draw_parallel(ax, robot, pose, mode=(0, 0, 0), *, labels=False, faded=False)
             centre,
             xytext=(8, -4),
             textcoords="offset points",
-            fontsize=9,
         )
     ax.set(aspect="equal", xlabel="x [mm]", ylabel="y [mm]")
     return art
@@ -107,15 +105,14 @@ def parallel_modes_figure(robot, pose, *, title=None, figsize=(10.0, 5.4)):
     fig, axes = plt.subplots(2, 4, figsize=figsize, sharex=True, sharey=True, layout="constrained")
     for ax, mode in zip(axes.flat, parallel.MODES, strict=True):
         draw_parallel(ax, robot, pose, mode)
-        ax.set_title(f"mode {parallel.mode_label(mode)}", fontsize=10)
+        ax.set_title(f"mode {parallel.mode_label(mode)}")
         ax.set(xlabel="", ylabel="")
-        ax.tick_params(labelsize=8)
     for ax in axes[:, 0]:
         ax.set_ylabel("y [mm]")
     for ax in axes[1]:
         ax.set_xlabel("x [mm]")
     if title:
-        fig.suptitle(title, fontsize=11)
+        fig.suptitle(title)
     return fig, axes
 
 
@@ -151,13 +148,10 @@ def workspaces_figure(robot, workspaces, alphas, *, cols=None, figsize=None):
         )
         ax.plot(*B.T, color="0.3", lw=1, ls="--")
         ax.scatter(*robot.base.T, marker="s", s=20, color="k")
-        ax.set_title(
-            rf"$\alpha$ = {np.degrees(alpha):.0f}$^\circ$: "
-            f"{ws.area / 100:.0f} cm$^2$",
-            fontsize=10,
+        ax.set_title(  # two lines, so that neighbouring panels' titles never meet
+            rf"$\alpha$ = {np.degrees(alpha):.0f}$^\circ$" + f"\n{ws.area / 100:.0f} cm$^2$"
         )
         ax.set(aspect="equal", xlim=(-40, robot.R + 40), ylim=(-40, robot.R * 0.866 + 40))
-        ax.tick_params(labelsize=8)
     for ax in axes.flat[n:]:
         ax.set_visible(False)
     for ax in axes[:, 0]:
@@ -192,13 +186,10 @@ def singularity_figure(robot, alpha, *, resolution=2.0, figsize=(10.0, 5.6)):
         if np.nanmin(det_a) < 0 < np.nanmax(det_a):
             ax.contour(X, Y, np.ma.masked_invalid(det_a), levels=[0.0], colors="k", linewidths=1.2)
         ax.plot(*B.T, color="0.3", lw=1, ls="--")
-        ax.set_title(f"mode {parallel.mode_label(mode)}", fontsize=10)
+        ax.set_title(f"mode {parallel.mode_label(mode)}")
         ax.set(aspect="equal", xlim=(-40, robot.R + 40), ylim=(-40, robot.R * 0.866 + 40))
-        ax.tick_params(labelsize=8)
     fig.colorbar(image, ax=list(axes.flat), label="det A (normalised)", shrink=0.8)
-    fig.suptitle(
-        rf"type-2 singularities at $\alpha$ = {np.degrees(alpha):.0f}$^\circ$", fontsize=11
-    )
+    fig.suptitle(rf"type-2 singularities at $\alpha$ = {np.degrees(alpha):.0f}$^\circ$")
     return fig, axes
 
 
@@ -212,7 +203,7 @@ def animate_parallel(robot, poses, mode=(0, 0, 0), *, interval=120, figsize=(4.8
     art = draw_parallel(ax, robot, poses[0], mode)
     (trace,) = ax.plot([], [], color="k", lw=0.8, ls=":")
     ax.set(xlim=(-40, robot.R + 40), ylim=(-40, robot.R * 0.866 + 40))
-    title = ax.set_title("", fontsize=9)
+    title = ax.set_title("")
 
     def step(k):
         theta, M, P = _parallel_segments(robot, poses[k], mode)
