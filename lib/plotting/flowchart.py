@@ -6,7 +6,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyBboxPatch, Polygon
 
+from lib.plotting.style import COLUMN_PX, DPI, TEXT_PX
+
 FLOW_KINDS = ("terminal", "step", "decision")
+
+# the boxes fit their text when one data unit is this many inches per point of the font size
+# (0.62 in at 8.5 pt)
+INCHES_PER_UNIT_PT = 0.62 / 8.5
 
 
 def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
@@ -20,7 +26,9 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
     step, in order), ``"texts"`` and ``"arrows"``. Raises ``ValueError`` for an unknown kind,
     a decision without ``"no"`` or a loop that does not go back.
     """
-    width, line, gap, exit_width = 6.0, 0.22, 0.42, 3.0
+    # a box is as wide as ``wrap`` characters, an exit box as half as many
+    exit_wrap = wrap * 26 // 50
+    width, line, gap, exit_width = 0.12 * wrap, 0.22, 0.42, 0.115 * exit_wrap
     artists = {"nodes": [], "texts": [], "arrows": []}
 
     def text(x, y, label, chars=wrap, **kw):
@@ -88,7 +96,7 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
             continue
         no = step["no"]
         if isinstance(no, str):
-            exit_h = 0.3 + line * len(textwrap.wrap(no, 26))
+            exit_h = 0.3 + line * len(textwrap.wrap(no, exit_wrap))
             ax.add_patch(
                 FancyBboxPatch(
                     (width / 2 + 0.8, y - exit_h / 2),
@@ -99,7 +107,7 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
                     edgecolor="0.2",
                 )
             )
-            text(width / 2 + 0.8 + exit_width / 2, y, no, 26)
+            text(width / 2 + 0.8 + exit_width / 2, y, no, exit_wrap)
             arrow((width / 2, y), (width / 2 + 0.8, y))
             text(width / 2 + 0.4, y + 0.15, "no", color="0.3", style="italic")
         else:
@@ -120,16 +128,28 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
     return artists
 
 
-def flowchart_figure(steps, *, title=None, inches_per_unit=0.62, **kw):
-    """A figure holding :func:`flowchart` of ``steps``, sized so that its text fits the boxes;
-    returns ``(fig, ax)``."""
+def flowchart_figure(steps, *, title=None, inches_per_unit=None, wrap=None, **kw):
+    """A figure holding :func:`flowchart` of ``steps``, sized so that its text fits the boxes
+    and shows at the style's smallest size (``TEXT_PX`` of :mod:`lib.plotting.style`) in the
+    page's column; returns ``(fig, ax)``.
+
+    By default the text is wrapped at the most characters a line (50 at most) for which the
+    chart fits the column at that size, and ``inches_per_unit`` follows from the font size.
+    """
     fig, ax = plt.subplots()
-    flowchart(ax, steps, **kw)
+    fontsize = kw.pop("fontsize", TEXT_PX * 72 / DPI)
+    ipu = inches_per_unit or INCHES_PER_UNIT_PT * fontsize
+    widest = COLUMN_PX / DPI  # the chart fits the column at the figure's dpi
+    for chars in [wrap] if wrap else range(50, 19, -2):
+        ax.clear()
+        flowchart(ax, steps, wrap=chars, fontsize=fontsize, **kw)
+        if ipu * np.ptp(ax.get_xlim()) <= widest:
+            break
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    fig.set_size_inches(inches_per_unit * (x1 - x0), inches_per_unit * (y1 - y0) + 0.4)
-    fig.subplots_adjust(left=0, right=1, bottom=0, top=1 - 0.4 / fig.get_size_inches()[1])
+    fig.set_size_inches(ipu * (x1 - x0), ipu * (y1 - y0) + 0.5)
+    fig.subplots_adjust(left=0, right=1, bottom=0, top=1 - 0.5 / fig.get_size_inches()[1])
     if title:
-        fig.suptitle(title, fontsize=10)
+        fig.suptitle(title, fontsize=1.2 * fontsize)
     return fig, ax
 
 
