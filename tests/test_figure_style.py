@@ -1,0 +1,554 @@
+"""Every figure lib draws, drawn as the book's page shows it: no two texts overlap, every text
+is at least the size of the page's footnotes once the image is scaled to the column, and no
+legend covers the data it explains.
+
+The figures are built from several inputs each (seeded postures, poses, worlds), since their
+labels move with the data. ``python tests/test_figure_style.py DIR`` saves every case as the
+page's image (``DIR/<case>.png``) and prints what the checks find, figure by figure.
+"""
+
+import sys
+from pathlib import Path
+from unittest import mock
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.legend import Legend  # noqa: E402
+from matplotlib.text import Text  # noqa: E402
+
+from lib import bug, lynxmotion, parallel, plotting, trajectory  # noqa: E402
+from lib.plotting import style  # noqa: E402
+
+LEGEND_SHARE = 0.02  # of an axis's plotted points, at most, under its legend
+TOLERANCE_PX = 1.0  # text boxes are shrunk by this before they are compared
+
+
+# ---------------------------------------------------------------------------------------------
+# What a draw puts on the canvas
+
+
+def draw(fig):
+    """Draw ``fig`` once and record every text and legend drawn, with its box in pixels.
+
+    Recording inside ``draw`` catches what a plain ``findobj`` would get wrong: the tick labels
+    actually drawn (not the spare ticks kept outside the view) and the texts of 3-D axes at
+    their projected place, which they hold only while they are drawn.
+    """
+    texts, legends = {}, {}
+    text_draw, legend_draw = Text.draw, Legend.draw
+
+    def record_text(self, renderer):
+        text_draw(self, renderer)
+        if self.get_visible() and self.get_text().strip():
+            texts[id(self)] = (self, self.get_window_extent(renderer))
+
+    def record_legend(self, renderer):
+        legend_draw(self, renderer)
+        if self.get_visible():
+            legends[id(self)] = (self, self.get_window_extent(renderer))
+
+    with (
+        mock.patch.object(Text, "draw", record_text),
+        mock.patch.object(Legend, "draw", record_legend),
+    ):
+        fig.canvas.draw()
+    return list(texts.values()), list(legends.values())
+
+
+def displayed_width(fig, animated):
+    """The width in pixels of the image the page shows: the inline backend saves a figure
+    with ``bbox_inches="tight"`` (0.1 in of padding); an animation's frames are whole."""
+    if animated:
+        return fig.get_figwidth() * fig.dpi
+    bbox = fig.get_tightbbox(fig.canvas.get_renderer())
+    return (bbox.width + 0.2) * fig.dpi
+
+
+def overlaps(texts):
+    """Pairs of texts whose boxes, shrunk by the tolerance, intersect."""
+    if len(texts) < 2:
+        return []
+    boxes = np.array([[b.x0, b.y0, b.x1, b.y1] for _, b in texts]) + [
+        TOLERANCE_PX,
+        TOLERANCE_PX,
+        -TOLERANCE_PX,
+        -TOLERANCE_PX,
+    ]
+    wide = np.minimum(boxes[:, None, 2], boxes[None, :, 2]) - np.maximum(
+        boxes[:, None, 0], boxes[None, :, 0]
+    )
+    high = np.minimum(boxes[:, None, 3], boxes[None, :, 3]) - np.maximum(
+        boxes[:, None, 1], boxes[None, :, 1]
+    )
+    i, j = np.nonzero(np.triu((wide > 0) & (high > 0), 1))
+    return [(texts[a][0].get_text(), texts[b][0].get_text()) for a, b in zip(i, j, strict=True)]
+
+
+def over_panels(fig, texts):
+    """Texts whose box enters a 2-D axis (a panel or a colour key) other than their own."""
+    panels = [ax for ax in fig.axes if ax.get_visible() and ax.name != "3d"]
+    found = []
+    for text, box in texts:
+        for ax in panels:
+            if ax is text.axes:
+                continue
+            b = ax.bbox
+            if (
+                min(box.x1, b.x1) - max(box.x0, b.x0) > TOLERANCE_PX
+                and min(box.y1, b.y1) - max(box.y0, b.y0) > TOLERANCE_PX
+            ):
+                found.append(text.get_text())
+    return found
+
+
+def cut_off(fig, texts):
+    """Texts that run over the figure's edge: an animation's frames are saved whole, not
+    trimmed to what they hold, so what lies outside is lost."""
+    w, h = fig.get_figwidth() * fig.dpi, fig.get_figheight() * fig.dpi
+    t = TOLERANCE_PX
+    return [
+        text.get_text()
+        for text, b in texts
+        if b.x0 < -t or b.y0 < -t or b.x1 > w + t or b.y1 > h + t
+    ]
+
+
+def displayed_px(text, fig, width_px):
+    """The size of ``text`` on the page, in CSS pixels, once the image fits the column."""
+    return text.get_fontsize() * fig.dpi / 72 * min(1.0, style.COLUMN_PX / width_px)
+
+
+def _along(xy, step):
+    """Points every ``step`` pixels along a polyline ``xy`` (k, 2), its vertices included."""
+    xy = xy[np.isfinite(xy).all(axis=1)]
+    if len(xy) < 2:
+        return xy
+    pieces = [xy[:1]]
+    for a, b in zip(xy[:-1], xy[1:], strict=True):
+        n = max(int(np.ceil(np.hypot(*(b - a)) / step)), 1)
+        pieces.append(a + np.linspace(0, 1, n + 1)[1:, None] * (b - a))
+    return np.concatenate(pieces)
+
+
+def plotted_points(ax, step=2.0):
+    """The data an axis shows, in pixels: points every ``step`` pixels along its lines and
+    line collections, its markers and scatter points; only those inside the axis. Call it
+    after a draw, when the 3-D artists hold their projection."""
+    pts = []
+    for line in ax.get_lines():
+        if not line.get_visible():
+            continue
+        xy = line.get_transform().transform(np.asarray(line.get_xydata(), dtype=float))
+        if line.get_linestyle() not in ("None", "", " ") and len(xy) > 1:
+            pts.append(_along(xy, step))
+        elif line.get_marker() not in ("None", "", " ", None):
+            pts.append(xy[np.isfinite(xy).all(axis=1)])
+    for coll in ax.collections:
+        if not coll.get_visible():
+            continue
+        if isinstance(coll, matplotlib.collections.LineCollection):
+            transform = coll.get_transform()
+            for seg in coll.get_segments():
+                if len(seg):
+                    pts.append(_along(transform.transform(np.asarray(seg, dtype=float)), step))
+        elif isinstance(coll, matplotlib.collections.PathCollection):
+            offsets = np.asarray(coll.get_offsets(), dtype=float).reshape(-1, 2)
+            if len(offsets):
+                pts.append(coll.get_offset_transform().transform(offsets))
+    if not pts:
+        return np.zeros((0, 2))
+    pts = np.concatenate(pts)
+    box = ax.bbox
+    inside = (
+        (pts[:, 0] >= box.x0)
+        & (pts[:, 0] <= box.x1)
+        & (pts[:, 1] >= box.y0)
+        & (pts[:, 1] <= box.y1)
+    )
+    return pts[inside]
+
+
+def legend_shares(fig, legends):
+    """For each legend, the share of the plotted points of its axis (of every axis, for a
+    figure's legend) that lie under its box."""
+    shares = []
+    for legend, box in legends:
+        axes = [legend.axes] if isinstance(legend.parent, matplotlib.axes.Axes) else fig.axes
+        pts = np.concatenate([plotted_points(ax) for ax in axes] + [np.zeros((0, 2))])
+        if not len(pts):
+            continue
+        under = (
+            (pts[:, 0] >= box.x0)
+            & (pts[:, 0] <= box.x1)
+            & (pts[:, 1] >= box.y0)
+            & (pts[:, 1] <= box.y1)
+        )
+        shares.append(float(under.mean()))
+    return shares
+
+
+def check(fig, animated=False):
+    """What a reader would find wrong with ``fig``: overlapping text pairs, texts smaller than
+    the footnotes (text, px), and legends over more than their share of the data."""
+    texts, legends = draw(fig)
+    width = displayed_width(fig, animated)
+    small = [
+        (t.get_text(), round(px, 1))
+        for t, _ in texts
+        if (px := displayed_px(t, fig, width)) < style.FOOTNOTE_PX - 1e-9
+    ]
+    covering = [s for s in legend_shares(fig, legends) if s > LEGEND_SHARE]
+    return {
+        "overlaps": overlaps(texts),
+        "over panels": over_panels(fig, texts),
+        "cut off": cut_off(fig, texts) if animated else [],
+        "small": small,
+        "legends": covering,
+        "texts": len(texts),
+        "width": width,
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# The figures, over several inputs
+
+
+def _postures(seed, k):
+    rng = np.random.default_rng(seed)
+    lo, hi = lynxmotion.LIMITS[:, 0], lynxmotion.LIMITS[:, 1]
+    return rng.uniform(lo, hi, (k, lynxmotion.N_JOINTS))
+
+
+def _via(seed):
+    """Five via points in front of the arm, jittered by ``seed``, and their postures."""
+    rng = np.random.default_rng(seed)
+    via = np.array([[0.2, 0.10, 0.10], [0.2, 0.05, 0.15], [0.2, 0.0, 0.10], [0.2, -0.05, 0.15]])
+    via = np.vstack([via, [0.2, -0.10, 0.10]])
+    if seed:
+        via = via + rng.uniform(-0.01, 0.01, via.shape)
+    q = []
+    for p in via:
+        sol = lynxmotion.ik(p, np.radians(-90))
+        q.append(sol[lynxmotion.within_limits(sol)][0])
+    return via, np.array(q)
+
+
+def _pose(robot, seed):
+    """A reachable pose of the 3-RRR near its centroid, drawn with ``seed``."""
+    rng = np.random.default_rng(seed)
+    c = robot.centroid
+    while True:
+        pose = (*(c + rng.uniform(-70, 70, 2)), rng.uniform(-0.4, 0.4))
+        if robot.reachable(pose):
+            return pose
+
+
+ROBOT = parallel.Planar3RRR()
+SEEDS = (0, 1, 2)
+
+
+def arm(seed):
+    q = np.zeros(5) if seed == 0 else _postures(seed, 1)[0]
+    return plotting.arm_figure(q, elev=20, azim=-65)[0]
+
+
+def configurations(seed):
+    where = ("tool", "elbow", "legend")[seed % 3]
+    qs = _postures(10 + seed, 4)
+    faded = np.array([False, True, False, True])
+    labels = [f"set {k}" for k in range(1, 5)]
+    return plotting.configurations_figure(qs, labels, faded=faded, label_at=where, azim=-30)[0]
+
+
+def workspace(seed):
+    samples = (8, 10, 12)[seed]
+    q = lynxmotion.workspace_configurations(samples=samples)
+    return plotting.workspace_figure(lynxmotion.workspace(samples=samples), q)[0]
+
+
+def count_maps(seed):
+    n = 41
+    s, z = np.linspace(-0.35, 0.35, n), np.linspace(-0.15, 0.45, n)
+    S, Z = np.meshgrid(s, z)
+    points = np.stack([S, np.zeros_like(S), Z], axis=-1).reshape(-1, 3)
+    sol = lynxmotion.ik_batch(points, np.radians((-90, 0, 30)[seed]))
+    maps = [
+        {"counts": sol.counts.reshape(n, n), "extent": (-0.35, 0.35, -0.15, 0.45), "title": t}
+        for t in ("plane y = 0, pitch -90°: all", "plane y = 0, pitch -90°: within limits")
+    ]
+    maps.append(dict(maps[0], title="plane x = 0, pitch 0°: within limits", xlabel="y [m]"))
+    return plotting.count_maps_figure(maps[: seed + 1])[0]
+
+
+def profiles(seed):
+    _, q = _via(seed)
+    traj = trajectory.via_points(q, mode=("rest", "through", "rest")[seed])
+    units = "m" if seed == 2 else "deg"
+    return plotting.profiles_figure(
+        traj.t,
+        traj.q[:, :4],
+        traj.qd[:, :4],
+        traj.qdd[:, :4],
+        via_times=traj.t[traj.via],
+        labels=["q1", "q2", "q3", "q4"],
+        title="free motion, rest to rest",
+        units=units,
+    )[0]
+
+
+def paths(seed):
+    via, q = _via(seed)
+    rest = trajectory.via_points(q, mode="rest")
+    through = trajectory.via_points(q, mode="through")
+    fig, ax = plotting.paths_figure(
+        {"rest to rest": lynxmotion.position(rest.q), "through": lynxmotion.position(through.q)},
+        via,
+        elev=15,
+        azim=-15,
+    )
+    if seed != 1:  # chapter 3's close-up on the path
+        ax.set(xlim=(0.15, 0.25), ylim=(-0.12, 0.12), zlim=(0.08, 0.17))
+        ax.set_box_aspect((0.10, 0.24, 0.09))
+    return fig
+
+
+def parallel_labelled(seed):
+    pose = (255.0, 150.0, np.radians(10)) if seed == 0 else _pose(ROBOT, seed)
+    fig, ax = plt.subplots(figsize=(5.6, 5.0))
+    plotting.draw_parallel(ax, ROBOT, pose, labels=True)
+    return fig
+
+
+def parallel_modes(seed):
+    pose = [(*ROBOT.centroid, 0.0), (320.0, 200.0, np.radians(25)), None][seed]
+    pose = _pose(ROBOT, seed) if pose is None else pose
+    return plotting.parallel_modes_figure(ROBOT, pose, title="P1: the base's centroid, alpha = 0")[
+        0
+    ]
+
+
+def workspaces(seed):
+    alphas = np.radians([[0, 20, 40, 60, 80], [0, 30], [0, 10, 20, 30, 40, 50, 60]][seed])
+    spaces = [ROBOT.workspace(a, resolution=4.0) for a in alphas]
+    figsize = (12.0, 3.2) if seed == 0 else None  # chapter 4's size
+    return plotting.workspaces_figure(ROBOT, spaces, alphas, figsize=figsize)[0]
+
+
+def singularities(seed):
+    return plotting.singularity_figure(ROBOT, (0.0, 0.3, -0.2)[seed], resolution=6.0)[0]
+
+
+def _world(seed):
+    if seed == 0:
+        return bug.report_world()
+    if seed == 1:
+        return bug.wall_world()
+    start, goal = (1.0, 2.0), (7.0, 6.0)
+    return bug.World(tuple(bug.random_obstacles(start, goal, 4, seed=seed)), start, goal, "r")
+
+
+def bug_paths(seed):
+    """A world, the shortest safe path, a run and the legend, as chapter 5 draws them."""
+    world = _world(seed)
+    run = bug.tangent_bug(world.obstacles, world.start, world.goal, sensor_range=np.inf)
+    short = bug.shortest_path(world.obstacles, world.start, world.goal)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    plotting.draw_world(ax, world, safety=0.1)
+    plotting.draw_shortest(ax, short, lw=3)
+    plotting.draw_path(ax, run, lw=1.2)
+    plotting.mode_legend(ax, loc="lower left", shortest=True)
+    ax.set_title(f"the {world.name}: Tangent Bug (R = inf) on the shortest safe path")
+    return fig
+
+
+def bug_panels(seed):
+    """Two runs side by side, the legend in the first panel, as chapter 5 draws them."""
+    world = _world(seed)
+    short = bug.shortest_path(world.obstacles, world.start, world.goal)
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 3.8), layout="constrained")
+    for ax, name in zip(axes, ("Bug2", "TB R=1"), strict=True):
+        run = bug.run_planners(world, [name])[name]
+        plotting.draw_world(ax, world, safety=0.1, mline=name == "Bug2")
+        plotting.draw_shortest(ax, short)
+        plotting.draw_path(ax, run)
+        ax.set_title(f"{name}: {run.length / short.length:.4f} times the shortest")
+    plotting.mode_legend(axes[0], loc="upper left", shortest=True)
+    return fig
+
+
+def bug_scan(seed):
+    """Chapter 5's scans: a world and the range scan from one point, in two panels."""
+    world = _world(seed)
+    x = np.asarray(world.start) + (0.5, 0.3)
+    angles = np.radians(np.arange(360))
+    _, ranges = bug.scan(world.obstacles, x, n_rays=360, sensor_range=2.0)
+    pts, _ = bug.endpoints(x, angles, ranges, obstacles=world.obstacles)
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.0), sharey=True, layout="constrained")
+    for ax, title in zip(
+        axes, ("the report's sampled sensor", "the exact first-hit sensor"), strict=True
+    ):
+        plotting.draw_world(ax, world, mline=False)
+        plotting.draw_scan(ax, x, angles, ranges, sensor_range=2.0, endpoints=pts, every=2)
+        ax.set_title(title)
+    return fig
+
+
+def paths_grid(seed):
+    world = _world(seed)
+    ranges = {"R = 0": 0.0, "R = 1": 1.0, "R = inf": np.inf}
+    steps = {"step 0.05": 0.05, "step 0.1": 0.1}
+    runs = {
+        (r, s): bug.tangent_bug(world.obstacles, world.start, world.goal, step=v, sensor_range=u)
+        for r, u in ranges.items()
+        for s, v in steps.items()
+    }
+    short = bug.shortest_path(world.obstacles, world.start, world.goal)
+    figsize = (9.0, 12.0) if seed == 0 else None  # chapter 5's size (for five ranges)
+    return plotting.paths_grid_figure(
+        world, runs, list(ranges), list(steps), shortest=short, figsize=figsize
+    )[0]
+
+
+def flowcharts(seed):
+    if seed == 0:
+        return plotting.flowchart_figure(
+            list(plotting.TANGENT_BUG_FLOW),
+            title="Tangent Bug as this chapter runs it (report Fig 3.2, corrected)",
+        )[0]
+    rng = np.random.default_rng(seed)
+    words = "the arm joint frame axis step test every leg reaches angle solution".split()
+    steps = [{"text": "start: " + " ".join(rng.choice(words, 4)), "kind": "terminal"}]
+    for k in range(5):
+        steps.append({"text": " ".join(rng.choice(words, int(rng.integers(3, 25))))})
+        if k % 2:
+            steps.append({"text": "again?", "kind": "decision", "no": len(steps) - 1})
+    steps.append(
+        {"text": "done?", "kind": "decision", "no": "stop: " + " ".join(rng.choice(words, 6))}
+    )
+    steps.append({"text": "end", "kind": "terminal"})
+    title = "assigning the link frames (report §1.1.1, after Craig)"
+    return plotting.flowchart_figure(steps, title=title)[0]
+
+
+def _animation(anim, frame):
+    fig = anim.figure
+    fig.book_animation = anim  # kept alive while the figure is
+    fig.canvas.draw()  # the first draw starts the animation at frame 0
+    anim._func(frame)  # then the frame the book's player shows at ``frame``
+    return fig
+
+
+def arm_animation(seed):
+    via, q = _via(seed)
+    title = "the five via points" if seed != 1 else None
+    anim = plotting.animate_arm(
+        q, show_frames=seed == 2, guide=via, title=title, elev=20, azim=-20, reach=0.24, zoom=1.3
+    )
+    return _animation(anim, len(q) - 1)
+
+
+def workspace_animation(seed):
+    q = lynxmotion.workspace_configurations(samples=8)
+    anim = plotting.animate_workspace_sweep(lynxmotion.workspace(samples=8), q, thin=4)
+    return _animation(anim, seed)
+
+
+def parallel_animation(seed):
+    c = ROBOT.centroid
+    t = np.linspace(0, 2 * np.pi, 6)
+    poses = np.column_stack([c[0] + 50 * np.cos(t), c[1] + 50 * np.sin(t), np.zeros_like(t)])
+    return _animation(plotting.animate_parallel(ROBOT, poses, "+++"), 2 * seed)
+
+
+def bug_animation(seed):
+    world = _world(seed)
+    run = bug.tangent_bug(world.obstacles, world.start, world.goal, sensor_range=1.0)
+    anim = plotting.animate_bug(world, run, sensor_range=1.0, frames=5)
+    return _animation(anim, 2 * seed)
+
+
+# case -> (builder, animated, the public functions it draws with)
+CASES = {
+    "arm_figure": (arm, False, {"arm_figure", "setup_arm_axes", "draw_arm", "draw_frame"}),
+    "configurations_figure": (configurations, False, {"configurations_figure"}),
+    "workspace_figure": (workspace, False, {"workspace_figure"}),
+    "count_maps_figure": (count_maps, False, {"count_maps_figure", "count_map"}),
+    "profiles_figure": (profiles, False, {"profiles_figure"}),
+    "paths_figure": (paths, False, {"paths_figure", "draw_spheres"}),
+    "draw_parallel": (parallel_labelled, False, {"draw_parallel"}),
+    "parallel_modes_figure": (parallel_modes, False, {"parallel_modes_figure"}),
+    "workspaces_figure": (workspaces, False, {"workspaces_figure"}),
+    "singularity_figure": (singularities, False, {"singularity_figure"}),
+    "bug paths (draw_world, draw_path, mode_legend)": (
+        bug_paths,
+        False,
+        {"draw_world", "draw_path", "draw_shortest", "mode_legend"},
+    ),
+    "bug panels": (bug_panels, False, set()),
+    "draw_scan": (bug_scan, False, {"draw_scan"}),
+    "paths_grid_figure": (paths_grid, False, {"paths_grid_figure"}),
+    "flowchart_figure": (flowcharts, False, {"flowchart_figure", "flowchart"}),
+    "animate_arm": (arm_animation, True, {"animate_arm", "update_arm"}),
+    "animate_workspace_sweep": (workspace_animation, True, {"animate_workspace_sweep"}),
+    "animate_parallel": (parallel_animation, True, {"animate_parallel"}),
+    "animate_bug": (bug_animation, True, {"animate_bug", "update_scan"}),
+}
+NOT_DRAWING = {"Animation", "animation_html"}  # the player: it shows what the others draw
+
+
+def test_every_drawing_function_of_lib_is_drawn_here():
+    public = {n for n in plotting.__all__ if callable(getattr(plotting, n))}
+    covered = set().union(*(names for _, _, names in CASES.values()))
+    assert public - NOT_DRAWING <= covered, sorted(public - NOT_DRAWING - covered)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_figure_is_readable_at_the_column_width(case, seed):
+    build, animated, _ = CASES[case]
+    fig = build(seed)
+    try:
+        found = check(fig, animated)
+    finally:
+        plt.close("all")
+    assert not found["overlaps"], f"texts overlap: {found['overlaps']}"
+    assert not found["over panels"], f"texts over another panel: {found['over panels']}"
+    assert not found["cut off"], f"texts over the frame's edge: {found['cut off']}"
+    assert not found["small"], (
+        f"texts under {style.FOOTNOTE_PX} px at the column's {style.COLUMN_PX} px: {found['small']}"
+    )
+    assert not found["legends"], f"a legend covers shares {found['legends']} of the data"
+
+
+def main(out):
+    """Save every case as the page's image and print what the checks find."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    for case in sys.argv[2:] or CASES:
+        build, animated, _ = CASES[case]
+        rows = []
+        for seed in SEEDS:
+            fig = build(seed)
+            found = check(fig, animated)
+            name = case.split(" (")[0].replace(" ", "_")
+            fig.savefig(out / f"{name}-{seed}.png", bbox_inches=None if animated else "tight")
+            plt.close("all")
+            rows.append(
+                f"{len(found['overlaps'])} overlaps, {len(found['over panels'])} over panels, "
+                f"{len(found['cut off'])} cut off, "
+                f"{len(found['small'])} of "
+                f"{found['texts']} texts small, legends over {found['legends'] or 0}"
+            )
+            if found["overlaps"] or found["over panels"] or found["cut off"]:
+                rows[-1] += f" {found['overlaps'][:4]} {found['over panels'][:4]}"
+                rows[-1] += f" {found['cut off'][:4]}"
+        print(f"{case}:\n    " + "\n    ".join(rows), flush=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
