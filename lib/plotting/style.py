@@ -1,15 +1,16 @@
 """The book's one figure style: text that shows on the page at least at the size of its
 footnotes, few ticks, legends off the data, the same colours everywhere.
 
-The page scales an image down to its column and never up. The column is ``COLUMN_PX`` wide
-in a 1280 px window (sphinx-book-theme, measured in Chromium; ``PHONE_COLUMN_PX`` in a
-390 px one), and the body's text is 16 px. A figure ``W`` inches wide saved at ``dpi``
+The page scales an image down to its column and never up. A cell's output is ``COLUMN_PX``
+wide in a 1280 px window (the built book, sphinx-book-theme, measured in Chromium: 672 px,
+666 px inside an exercise's solution; ``PHONE_COLUMN_PX`` in a 390 px window), and the body's
+text is 16 px. A figure ``W`` inches wide saved at ``dpi``
 (trimmed by the inline backend's ``bbox_inches="tight"``) is ``W * dpi`` pixels, so a font of
 ``s`` points shows at
 
     s * dpi / 72 * min(1, COLUMN_PX / (W * dpi)) = s / 72 * min(dpi, COLUMN_PX / W)  px,
 
-which does not depend on the dpi once the figure is wider than the column (6.88 in at 100
+which does not depend on the dpi once the figure is wider than the column (6.72 in at 100
 dpi). :func:`fontsize` inverts it. The smallest text the style sets is ``TEXT_PX``, a pixel
 above ``FOOTNOTE_PX`` (the page's footnotes, the least a reader should have to read), since
 what sticks out of the axes widens the trimmed image a little.
@@ -23,13 +24,13 @@ then created in it show at ``TEXT_PX`` or more. (Every other text size of ``RC``
 to an older figure after a newer one was made takes the newer one's size.
 
 >>> round(fontsize(6.0), 2), round(fontsize(10.0), 2)  # points: narrow, and wider than the column
-(9.36, 13.6)
+(9.36, 13.93)
 """
 
 import matplotlib
 
-COLUMN_PX = 688  # the column's width in a 1280 px window [px]
-PHONE_COLUMN_PX = 358  # and in a 390 px one [px]
+COLUMN_PX = 672  # a cell output's width in a 1280 px window [px]
+PHONE_COLUMN_PX = 342  # and in a 390 px one [px]
 FOOTNOTE_PX = 12  # the smallest text a reader should have to read [px]
 TEXT_PX = 13  # the smallest text the style sets [px]
 DPI = 100  # the inline backend's figure dpi
