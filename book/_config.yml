@@ -47,6 +47,7 @@ sphinx:
   local_extensions:
     offline_assets: _ext
     print_edition: _ext
+    zmq_wakeup: _ext  # the stall's fix: a send on a kernel's socket wakes a wait on it
   extra_extensions:
     - sphinx-mathjax-offline
   config:
@@ -69,6 +70,7 @@ sphinx:
       - sphinx_exercise
       - offline_assets
       - print_edition
+      - zmq_wakeup
     nb_render_markdown_format: myst
     html_context:
       default_mode: light  # an empty mode makes the theme log an error on a first visit

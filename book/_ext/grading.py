@@ -37,6 +37,11 @@ from nbclient.exceptions import DeadKernelError
 
 sys.path.insert(0, str(Path(__file__).parent))
 import student_edition  # noqa: E402
+import zmq_wakeup  # noqa: E402
+
+# a cell printing into an Output widget could otherwise wait out its time limit and lose its
+# points (zmq_wakeup's docstring: a send on the shell socket consumed the reply's wake-up)
+zmq_wakeup.install()
 
 BOOK = Path(__file__).parents[1]
 SPECS = BOOK / "exercises" / "exercises.yml"

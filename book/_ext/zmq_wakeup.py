@@ -1,0 +1,55 @@
+"""A send on a kernel client's asyncio channel wakes a wait on that channel's socket.
+
+The cause of the book's stall (a cell that waited one whole cell timeout, kernel and build both
+idle, and then passed). nbclient waits for a cell's ``execute_reply`` with
+``shell_channel.get_msg(timeout)``, a pyzmq asyncio poll of the shell socket, which sleeps until
+the socket's ``zmq.FD`` turns readable. That FD is edge-triggered: it signals a new arrival
+once, and any operation on the socket that processes its pending commands (a send, a recv, a
+read of ``zmq.EVENTS``) consumes the signal. pyzmq's asyncio socket re-checks ``zmq.EVENTS``
+after each of its own sends for this reason (pyzmq #1208), but jupyter_client's
+``Session.send`` (8.10) sends through a blocking shadow of the socket, which pyzmq never sees.
+
+nbclient does send on the shell socket while it waits on it: when a cell prints into an
+``ipywidgets.Output`` widget (lib.widgets' panels draw through ``interactive_output``, which is
+one), nbclient's ``OutputWidget`` mirrors each output back to the kernel with a ``comm_msg``
+through ``shell_channel.send``. When the cell's ``execute_reply`` lands just before that send,
+the send consumes its signal: the reply waits in the socket, the FD stays quiet, and the poll
+sleeps until its timeout, when its last ``zmq_poll(0)`` finds the reply. A notebook of such
+cells stalls a few cells in a hundred under load (``tests/test_zmq_wakeup.py``); with this
+module, none.
+
+The fix: after each send on an asyncio channel, read ``zmq.EVENTS`` through the asyncio socket,
+which makes pyzmq schedule its handler when a message is waiting for a pending poll or recv.
+No jupyter_client or nbclient release (in the locked index) fixes this; when one does, drop
+this module. Installed by ``setup`` for the Sphinx builds (myst-nb executes the notebooks in
+the build's process) and by ``install`` for the grader.
+"""
+
+import asyncio
+
+import zmq
+from jupyter_client.channels import AsyncZMQSocketChannel
+
+_send = AsyncZMQSocketChannel.send
+
+
+def _send_and_wake(self, msg):
+    _send(self, msg)
+    socket = self.socket
+    if socket is None or socket.closed:
+        return
+    try:
+        asyncio.get_running_loop()
+    except RuntimeError:
+        return  # no loop, so no asyncio wait to wake
+    socket.get(zmq.EVENTS)  # pyzmq's get: schedules the handler when a waiter can proceed
+
+
+def install():
+    """Patch jupyter_client's asyncio channels (idempotent)."""
+    AsyncZMQSocketChannel.send = _send_and_wake
+
+
+def setup(app):
+    install()
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
