@@ -64,7 +64,8 @@ lock: $(STAMP)
 	@echo "$(LOCK) and $(NODEPS) written; the next make installs them into a fresh .venv"
 
 # pytest-xdist runs the tests on every core; --dist loadfile keeps each notebook's cells on
-# one worker, in order, in one kernel
+# one worker, in order, in one kernel (--dist loadgroup would spread the rest test by test, but
+# xdist 3.8 marks its groups through a node attribute that pytest 9.2 no longer reads)
 test: $(STAMP)
 	$(BIN)/ruff check lib tests book
 	$(BIN)/nbstripout --keep-count --verify $(NOTEBOOKS)
@@ -72,9 +73,11 @@ test: $(STAMP)
 	$(BIN)/pre-commit run --all-files
 
 # `make book` rereads every page (--all), so that no page keeps outputs that a change has made
-# stale; the notebooks themselves run only when the execution cache does not hold them.
+# stale; the notebooks themselves run only when the execution cache does not hold them, on
+# every core at once (execution_cache.py execute) before the build, which then finds them all.
 book: $(STAMP)
 	$(BIN)/python book/_ext/execution_cache.py prepare $(EXEC_CACHE)
+	$(BIN)/python book/_ext/execution_cache.py execute $(EXEC_CACHE) book/_config.yml $(NOTEBOOKS)
 	$(BIN)/jupyter-book build book --all -W -n --keep-going
 	@echo "The book: $(CURDIR)/book/_build/html/index.html"
 
@@ -86,6 +89,8 @@ STUDENT := book/_build/student
 book-student: $(STAMP)
 	rm -rf $(STUDENT)
 	$(BIN)/python book/_ext/student_edition.py book $(STUDENT)/src
+	$(BIN)/python book/_ext/execution_cache.py execute $(STUDENT)/src/_build/.jupyter_cache \
+		$(STUDENT)/src/_config.yml $(STUDENT)/src/chapters/*.ipynb
 	$(BIN)/jupyter-book build $(STUDENT)/src --all -W -n --keep-going
 	mv $(STUDENT)/src/_build/html $(STUDENT)/html
 	$(BIN)/python tests/check_editions.py \
@@ -165,6 +170,7 @@ browser-tool:
 pdf: pdf-tools $(STAMP)
 	$(BIN)/python book/_ext/execution_cache.py prepare $(EXEC_CACHE)
 	@$(BIN)/python book/_ext/execution_cache.py report $(EXEC_CACHE) $(NOTEBOOKS)
+	$(BIN)/python book/_ext/execution_cache.py execute $(EXEC_CACHE) book/_config.yml $(NOTEBOOKS)
 	LATEXMKOPTS="-silent -interaction=nonstopmode -halt-on-error" \
 		$(BIN)/jupyter-book build book --builder pdflatex --all -W -n --keep-going
 	$(BIN)/python tests/check_pdf.py book

@@ -8,15 +8,25 @@ cache folder carries a key, a hash of lib's files and of ``requirements.lock``, 
 before a build whenever that key has changed: a cached output is never older than the code
 that made it.
 
-Usage (the Makefile's book and pdf targets)::
+The build itself executes the notebooks it does not find in the cache one after another.
+``execute`` runs them beforehand, as many at a time as there are cores (jupyter-cache's own
+executors would not install the stall's fix, ``zmq_wakeup``, in their workers), exactly as
+myst-nb would (``single_nb_execution`` in the notebook's folder, under the ``execute`` settings
+of ``_config.yml``), and caches each one the way myst-nb does; the build then finds them all.
+A notebook that fails stops ``execute`` with the error, which names the notebook and the cell.
+
+Usage (the Makefile's book, book-student and pdf targets)::
 
     python book/_ext/execution_cache.py prepare CACHE          # before a build
+    python book/_ext/execution_cache.py execute CACHE CONFIG NB.ipynb...  # run the uncached
     python book/_ext/execution_cache.py report CACHE NB.ipynb...  # which will run, which not
 """
 
 import hashlib
+import os
 import shutil
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -81,8 +91,65 @@ def cached(cache, notebooks):
     return {str(path): executed(cache, path) is not None for path in notebooks}
 
 
+def _execute_one(path, timeout, allow_errors):
+    """Execute the notebook at ``path`` as myst-nb's cache mode does: (notebook, seconds, error)."""
+    import nbformat
+    from jupyter_cache.executors.utils import single_nb_execution
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    import zmq_wakeup
+
+    zmq_wakeup.install()
+    path = Path(path).resolve()
+    notebook = nbformat.read(str(path), as_version=4)
+    result = single_nb_execution(
+        notebook,
+        cwd=str(path.parent),
+        allow_errors=allow_errors,
+        timeout=timeout,
+        meta_override=True,
+    )
+    return notebook, result.time, result.exc_string if result.err is not None else None
+
+
+def execute(cache, config, notebooks, jobs=None, log=print):
+    """Execute and cache those of ``notebooks`` the cache does not hold, ``jobs`` at a time
+    (default: one per core); ``config`` is the book's ``_config.yml``. Returns the notebooks
+    that failed, each with its error (none cached)."""
+    import yaml
+    from jupyter_cache import get_cache
+    from jupyter_cache.base import CacheBundleIn
+
+    settings = yaml.safe_load(Path(config).read_text(encoding="utf-8")).get("execute", {})
+    timeout, allow_errors = settings.get("timeout", 30), settings.get("allow_errors", False)
+    found = cached(cache, notebooks)
+    todo = [path for path in notebooks if not found[str(path)]]
+    failed = {}
+    if not todo:
+        return failed
+    jobs = max(1, min(jobs or os.cpu_count() or 1, len(todo)))
+    db = get_cache(str(cache))
+    with ProcessPoolExecutor(jobs) as pool:
+        runs = [pool.submit(_execute_one, str(path), timeout, allow_errors) for path in todo]
+        for path, run in zip(todo, runs, strict=True):
+            notebook, seconds, error = run.result()
+            if error is not None:
+                failed[str(path)] = error
+                log(f"{path}: executing notebook failed\n{error}")
+                continue
+            # what myst-nb does with a notebook it executed, so that the build matches it
+            record = db.add_nb_to_project(str(Path(path).resolve()))
+            db.cache_notebook_bundle(
+                CacheBundleIn(notebook, record.uri, data={"execution_seconds": seconds}),
+                check_validity=False,
+                overwrite=True,
+            )
+            log(f"{path}: Executed notebook in {seconds:.2f} seconds")
+    return failed
+
+
 def main(argv):
-    if len(argv) < 2 or argv[0] not in ("prepare", "report"):
+    if len(argv) < 2 or argv[0] not in ("prepare", "report", "execute"):
         sys.exit(__doc__)
     command, cache = argv[0], Path(argv[1])
     if command == "prepare":
@@ -93,6 +160,13 @@ def main(argv):
             "created": "there was none",
         }[state]
         print(f"execution cache {cache}: {state} ({reason})")
+        return
+    if command == "execute":
+        if len(argv) < 3:
+            sys.exit(__doc__)
+        failed = execute(cache, argv[2], [Path(p) for p in argv[3:]])
+        if failed:
+            sys.exit(f"{len(failed)} notebooks failed: {', '.join(sorted(failed))}")
         return
     found = cached(cache, argv[2:])
     reused = [Path(p).stem for p, hit in found.items() if hit]
