@@ -312,7 +312,12 @@ def graded(tmp_path_factory):
     for k, label in enumerate(QUICK):
         nbs[f"wrong_{k}.ipynb"] = submission({**right, label: WRONG[label]})
     nbs["bad/loop_raise_deleted.ipynb"] = submission(
-        {**right, QUICK[0]: "while True:\n    pass", QUICK[1]: "coefficients = 1 / 0"},
+        # a loop that never ends (sleeping, so that it leaves the core to the other tests)
+        {
+            **right,
+            QUICK[0]: "import time\nwhile True:\n    time.sleep(0.01)",
+            QUICK[1]: "coefficients = 1 / 0",
+        },
         check={QUICK[2]: None},
     )
     nbs["edited_check.ipynb"] = submission(
@@ -344,8 +349,9 @@ def graded(tmp_path_factory):
         nbformat.write(nb, folder / name)
     (folder / "not_a_notebook.ipynb").write_text("{ this is no JSON", encoding="utf-8")
     start = time.monotonic()
+    # two at a time: the others are graded while the loop waits out its cell's limit
     result = grading.grade_folder(
-        folder, cell_timeout=CELL_LIMIT, timeout=NOTEBOOK_LIMIT, log=lambda line: None
+        folder, cell_timeout=CELL_LIMIT, timeout=NOTEBOOK_LIMIT, log=lambda line: None, jobs=2
     )
     return folder, result, time.monotonic() - start
 

@@ -28,6 +28,8 @@ import secrets
 import sys
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import nullcontext
 from pathlib import Path
 
 import nbformat
@@ -342,28 +344,40 @@ def write_reports(folder, graded):
     (folder / "grades.html").write_text("\n".join(parts), encoding="utf-8")
 
 
-def grade_folder(folder, cell_timeout=300.0, timeout=1200.0, specs=None, log=print):
+def _timed_grade(path, specs, cell_timeout, timeout):
+    start = time.monotonic()
+    return grade_notebook(path, specs, cell_timeout, timeout), time.monotonic() - start
+
+
+def grade_folder(folder, cell_timeout=300.0, timeout=1200.0, specs=None, log=print, jobs=1):
     """Grade every ``*.ipynb`` under ``folder`` (checkpoints aside) and write the reports.
 
-    Returns {submission: (rows, notes)}, the submission named by its path in ``folder``.
-    Raises ValueError when ``folder`` is not a directory.
+    ``jobs`` notebooks are graded at a time, each in a process and a kernel of its own (the
+    limits hold per notebook, as when graded alone). Returns {submission: (rows, notes)}, the
+    submission named by its path in ``folder``. Raises ValueError when ``folder`` is not a
+    directory.
     """
     folder = Path(folder)
     if not folder.is_dir():
         raise ValueError(f"SUBMISSIONS must be a directory: {folder} is not one")
     specs = load_specs() if specs is None else specs
+    paths = [p for p in sorted(folder.rglob("*.ipynb")) if ".ipynb_checkpoints" not in p.parts]
     graded = {}
-    for path in sorted(folder.rglob("*.ipynb")):
-        if ".ipynb_checkpoints" in path.parts:
-            continue
-        name = path.relative_to(folder).as_posix()
-        start = time.monotonic()
-        graded[name] = grade_notebook(path, specs, cell_timeout, timeout)
-        rows = graded[name][0]
-        log(
-            f"{name}: {sum(p for _, p, _ in rows):g} of {sum(m for _, _, m in rows)} points"
-            f" ({time.monotonic() - start:.0f} s)"
-        )
+    with ProcessPoolExecutor(jobs) if jobs > 1 else nullcontext() as pool:
+        runs = [
+            pool.submit(_timed_grade, path, specs, cell_timeout, timeout) if pool else None
+            for path in paths
+        ]
+        for path, run in zip(paths, runs, strict=True):
+            name = path.relative_to(folder).as_posix()
+            graded[name], seconds = (
+                run.result() if run else _timed_grade(path, specs, cell_timeout, timeout)
+            )
+            rows = graded[name][0]
+            log(
+                f"{name}: {sum(p for _, p, _ in rows):g} of {sum(m for _, _, m in rows)} points"
+                f" ({seconds:.0f} s)"
+            )
     write_reports(folder, graded)
     return graded
 
