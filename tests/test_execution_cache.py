@@ -5,6 +5,7 @@ file under lib (its path and its bytes) and the lock, and the cache is emptied w
 """
 
 import importlib.util
+import sys
 from pathlib import Path
 
 import nbformat
@@ -16,6 +17,7 @@ SPEC = importlib.util.spec_from_file_location(
     "execution_cache", Path(__file__).parents[1] / "book" / "_ext" / "execution_cache.py"
 )
 execution_cache = importlib.util.module_from_spec(SPEC)
+sys.modules[SPEC.name] = execution_cache  # execute's workers find its functions by name
 SPEC.loader.exec_module(execution_cache)
 
 FILES = st.dictionaries(
@@ -119,3 +121,34 @@ def test_a_notebook_whose_code_changed_is_not_served_from_the_cache(tmp_path):
         nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("print(1 + 2)")]), str(notebook)
     )
     assert execution_cache.cached(cache, [notebook]) == {str(notebook): False}
+
+
+def _notebook(path, *sources):
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(s) for s in sources])
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python", "language": "python"}
+    nbformat.write(nb, path)
+    return path
+
+
+def test_execute_runs_the_uncached_notebooks_once_and_stops_at_a_failing_one(tmp_path):
+    """execute (make book's parallel run before the build) caches what the build then reuses,
+    runs nothing the cache holds, and reports a failing notebook with its cell, uncached."""
+    config = tmp_path / "_config.yml"
+    config.write_text("execute:\n  timeout: 60\n  allow_errors: false\n")
+    cache = tmp_path / "cache"
+    good = [_notebook(tmp_path / f"nb{i}.ipynb", f"x = {i}", "print(x + 1)") for i in range(2)]
+    bad = _notebook(tmp_path / "bad.ipynb", "1 / 0  # the failing cell")
+    lines = []
+    failed = execution_cache.execute(cache, config, [*good, bad], jobs=2, log=lines.append)
+    assert list(failed) == [str(bad)] and "1 / 0  # the failing cell" in failed[str(bad)]
+    assert sum("Executed notebook in" in line for line in lines) == 2
+    assert execution_cache.cached(cache, [*good, bad]) == {
+        str(good[0]): True,
+        str(good[1]): True,
+        str(bad): False,
+    }
+    outputs = execution_cache.executed(cache, good[1]).cells[1].outputs
+    assert outputs[0]["text"] == "2\n"
+    lines.clear()
+    assert execution_cache.execute(cache, config, good, log=lines.append) == {}
+    assert lines == []  # nothing ran again
