@@ -23,6 +23,7 @@ Usage (the Makefile's book, book-student and pdf targets)::
 """
 
 import hashlib
+import json
 import os
 import shutil
 import sys
@@ -31,6 +32,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 KEY_FILE = "lib-and-lock.sha256"
+TIMES_FILE = ".execution-times.json"  # beside the cache: each notebook's last run [s]
 SKIP = {"__pycache__", ".ipynb_checkpoints"}
 
 
@@ -128,6 +130,16 @@ def execute(cache, config, notebooks, jobs=None, log=print):
     if not todo:
         return failed
     jobs = max(1, min(jobs or os.cpu_count() or 1, len(todo)))
+    # the longest first (by their last run, else the largest file first), so that the others
+    # fill the other cores meanwhile; the times outlive an emptied cache
+    times_file = Path(cache).parent / TIMES_FILE
+    try:
+        last = json.loads(times_file.read_text())
+    except (OSError, ValueError):
+        last = {}
+    todo.sort(
+        key=lambda path: (-last.get(Path(path).name, float("inf")), -Path(path).stat().st_size)
+    )
     db = get_cache(str(cache))
     with ProcessPoolExecutor(jobs) as pool:
         runs = [pool.submit(_execute_one, str(path), timeout, allow_errors) for path in todo]
@@ -145,6 +157,9 @@ def execute(cache, config, notebooks, jobs=None, log=print):
                 overwrite=True,
             )
             log(f"{path}: Executed notebook in {seconds:.2f} seconds")
+            last[Path(path).name] = round(seconds, 2)
+    times_file.parent.mkdir(parents=True, exist_ok=True)
+    times_file.write_text(json.dumps(last, indent=1, sort_keys=True) + "\n")
     return failed
 
 
