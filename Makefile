@@ -171,10 +171,15 @@ pdf: pdf-tools $(STAMP)
 	@echo "The PDF: $(CURDIR)/book/_build/latex/book.pdf"
 
 # Every page of the built book in headless Chromium with the network cut off: math typeset,
-# images loaded, animations stepping, widgets drawn, no script errors. Screenshots and a
-# report land in book/_build/screenshots.
+# images loaded, animations stepping, widgets drawn, no script errors; axe-core's critical and
+# serious findings, blocks wider than the column at 1280 px and on a phone (390 px, touch),
+# panels and players answering taps. The reading checks first run on pages made to fail them.
+# axe-core comes from the npm registry at the version and sha512 in tests/axe-core.json (npm
+# pack, into .venv/axe-core; a mismatch stops the target). Screenshots and a report land in
+# book/_build/screenshots.
 test-browser: browser-tool $(STAMP)
 	@test -f book/_build/html/index.html || { echo "no built book: run make book first"; exit 1; }
+	$(BIN)/python tests/fetch_axe.py
 	@$(find_browser); CHROMIUM="$$browser" $(BIN)/python tests/browser.py book/_build/html
 
 # Speed beside roboticstoolbox-python and the build's wall times and page costs; never a
