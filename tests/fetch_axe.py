@@ -95,7 +95,9 @@ def main():
     try:
         path = fetch()
         source = axe_source(path)
-    except (IntegrityError, subprocess.CalledProcessError, KeyError) as e:
+    except FileNotFoundError:
+        sys.exit("axe-core: npm is needed to fetch it (Node.js's package manager, no root needed)")
+    except (IntegrityError, subprocess.CalledProcessError, KeyError, tarfile.TarError) as e:
         sys.exit(f"axe-core: {e}")
     print(
         f"axe-core {PIN['version']}: {path.name} matches the pinned sha512"
