@@ -47,6 +47,7 @@ sphinx:
   local_extensions:
     offline_assets: _ext
     print_edition: _ext
+    reading: _ext
   extra_extensions:
     - sphinx-mathjax-offline
   config:
@@ -69,6 +70,13 @@ sphinx:
       - sphinx_exercise
       - offline_assets
       - print_edition
+      - reading
+    # readable by assistive technology and on a phone: the theme's search and colour-mode
+    # buttons named as they read (_templates), blocks that fit the column (_static/reading.css),
+    # the citation list's entries list items (_ext/reading.py)
+    templates_path: ["_templates"]
+    html_static_path: ["_static"]
+    html_css_files: ["reading.css"]
     nb_render_markdown_format: myst
     html_context:
       default_mode: light  # an empty mode makes the theme log an error on a first visit
