@@ -23,9 +23,11 @@ import json
 import os
 import re
 import sys
+import tempfile
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
+import fetch_axe
 import numpy as np
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from playwright.sync_api import sync_playwright
@@ -105,6 +107,187 @@ SOLUTIONS = """async () => {
 MIN_SOLUTIONS = 4
 
 
+DESKTOP = {"width": 1280, "height": 900}
+# a phone: the viewport of a 6.1-inch handset, with touch and the mobile meta viewport honoured
+PHONE = {
+    "viewport": {"width": 390, "height": 844},
+    "device_scale_factor": 2,
+    "is_mobile": True,
+    "has_touch": True,
+}
+
+# ------------------------------------------------------------------ reading: axe and layout
+# axe-core (pinned and sha512-checked by tests/fetch_axe.py, injected here, never part of the
+# book) runs on every page at both sizes; a violation of impact "critical" or "serious" fails
+# the page. At both sizes no block may be wider than its column, and on the phone the page
+# may not scroll sideways.
+
+AXE_IMPACTS = ("critical", "serious")
+# On the phone axe runs its WCAG rules (A and AA) without the two that judge colours, which do
+# not change with the width and were checked at 1280 px; on the long chapters they are most of
+# axe's time.
+AXE_PHONE = {
+    "runOnly": {"type": "tag", "values": ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"]},
+    "rules": {"color-contrast": {"enabled": False}, "link-in-text-block": {"enabled": False}},
+}
+# preload: false keeps axe from fetching the page's stylesheets by XMLHttpRequest, which a
+# file:// page refuses (a console error and failed requests that would fail every page); the
+# one rule that needs them (css-orientation-lock) is then left incomplete.
+AXE_RUN = """async options => {
+  const r = await axe.run(document, {...options, preload: false, resultTypes: ['violations']});
+  return r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
+    targets: v.nodes.map(n => n.target.join(' '))}));
+}"""
+
+
+def run_axe(page, axe, options=None):
+    """Every axe violation on the page as it stands: id, impact, help, target selectors."""
+    if not page.evaluate("() => !!window.axe"):
+        page.add_script_tag(content=axe)
+    return page.evaluate(AXE_RUN, options or {})
+
+
+def axe_problems(violations, size):
+    return [
+        f"axe {v['impact']} {v['id']} at {size} ({v['help']}): {len(v['targets'])} nodes,"
+        f" {v['targets'][:3]}"
+        for v in violations
+        if v["impact"] in AXE_IMPACTS
+    ]
+
+
+# the blocks that must fit their column: code, outputs, tables, images, figures, panels and
+# players. One overflows when it scrolls inside itself (scrollWidth > clientWidth) or reaches
+# past the right edge of the article.
+# A display equation may scroll sideways in its own box (the book's CSS gives it one): a
+# matrix cannot be narrower than its columns. It counts only when it reaches past the column;
+# the report says how many scroll.
+BLOCKS = "div.highlight pre, .cell_output, table, img, figure, .book-panel, div.animation"
+EQUATIONS = "mjx-container[display=true]"
+OVERFLOW = """([blocks, equations]) => {
+  const article = document.querySelector('article') || document.body;
+  const right = article.getBoundingClientRect().right;
+  const out = [];
+  let scrolling = 0;
+  for (const el of article.querySelectorAll(blocks + ', ' + equations)) {
+    if (!el.getClientRects().length || !el.offsetWidth) continue;  // hidden
+    const r = el.getBoundingClientRect();
+    let inner = el.scrollWidth - el.clientWidth;
+    const past = r.right - right;
+    if (el.matches(equations) && inner > 1) { scrolling += 1; inner = 0; }
+    if (inner > 1 || past > 1) {
+      const cls = (el.className && el.className.baseVal === undefined) ? el.className : '';
+      const where = el.closest('section[id]');
+      out.push({tag: el.tagName.toLowerCase(), cls: String(cls).split(' ')[0],
+        section: where ? where.id : '', by: Math.round(Math.max(inner, past))});
+    }
+  }
+  const doc = document.scrollingElement;
+  // a phone zooms out to show a page wider than itself, and innerWidth then grows with the
+  // page: the layout viewport's width (documentElement.clientWidth) is the screen's
+  return {blocks: out, scrolling_equations: scrolling, scroll_width: doc.scrollWidth,
+          inner_width: Math.min(window.innerWidth, document.documentElement.clientWidth)};
+}"""
+
+
+def overflowing(page):
+    return page.evaluate(OVERFLOW, [BLOCKS, EQUATIONS])
+
+
+def overflow_counts(found):
+    counts = {}
+    for b in found["blocks"]:
+        kind = "code" if b["tag"] == "pre" else b["cls"] or b["tag"]
+        counts[kind] = counts.get(kind, 0) + 1
+    return counts
+
+
+def overflow_problems(found, size, sideways=False):
+    problems = []
+    if sideways and found["scroll_width"] > found["inner_width"]:
+        problems.append(
+            f"scrolls sideways at {size}: {found['scroll_width']} px wide in a"
+            f" {found['inner_width']} px window"
+        )
+    if found["blocks"]:
+        widest = sorted(found["blocks"], key=lambda b: -b["by"])[:3]
+        problems.append(
+            f"{len(found['blocks'])} blocks wider than their column at {size}"
+            f" ({overflow_counts(found)}); widest: "
+            + ", ".join(f"{b['tag']}.{b['cls']} in #{b['section']} by {b['by']} px" for b in widest)
+        )
+    return problems
+
+
+OPEN_SOLUTIONS = """async () => {
+  document.querySelectorAll('div.solution.dropdown').forEach(b =>
+    (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click());
+  await new Promise(r => setTimeout(r, 500));
+}"""
+
+
+def check_phone(browser, path, axe, shots, name):
+    """The page on a phone: axe, nothing wider than the screen, panels and players by touch."""
+    context, net = offline_context(browser, **PHONE)
+    errors = []
+    page = context.new_page()
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(path.as_uri(), wait_until="load")
+    page.wait_for_load_state("networkidle")
+    settle(page, errors)
+    violations = run_axe(page, axe, AXE_PHONE)
+    page.screenshot(path=shots / f"{name}_phone.png")
+    touched, touch_problems = check_touch(page)
+    page.evaluate(OPEN_SOLUTIONS)
+    found = overflowing(page)
+    context.close()
+    problems = network_problems(net) + [f"JavaScript errors on the phone: {errors[:3]}"] * bool(
+        errors
+    )
+    problems += axe_problems(violations, "390x844") + touch_problems
+    problems += overflow_problems(found, "390x844", sideways=True)
+    return {"violations": violations, "overflow": found, "touched": touched}, problems
+
+
+def check_touch(page):
+    """Tap every panel's first slider a quarter of its track away from its thumb, and every
+    player's next-frame button: the picture must change. Taps, not clicks: the phone's
+    context has touch and no mouse."""
+    problems, touched = [], 0
+    for n, root in enumerate(page.query_selector_all(".book-panel")):
+        kind = root.get_attribute("data-kind")
+        slider = root.query_selector("input[type=range]")
+        if not slider:
+            continue
+        slider.scroll_into_view_if_needed()
+        before = _evaluate_with_read(page, "r => READ(r)", root)
+        value = slider.evaluate("c => (c.value - c.min) / (c.max - c.min)")
+        box = slider.bounding_box()
+        target = 0.25 if value > 0.5 else 0.75
+        page.touchscreen.tap(
+            box["x"] + 8 + target * (box["width"] - 16), box["y"] + box["height"] / 2
+        )
+        page.wait_for_timeout(100)
+        after = _evaluate_with_read(page, "r => READ(r)", root)
+        touched += 1
+        if after["svg"] == before["svg"]:
+            problems.append(f"panel {n} ({kind}): a tap on its slider changed nothing")
+    for n, player in enumerate(page.query_selector_all("div.animation")):
+        button = player.query_selector('button[title="Next frame"]')
+        img = player.query_selector("img")
+        if not (button and img):
+            continue  # the desktop check names a player without its controls
+        button.scroll_into_view_if_needed()
+        before = img.evaluate("i => i.src")
+        box = button.bounding_box()
+        page.touchscreen.tap(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+        page.wait_for_timeout(100)
+        touched += 1
+        if img.evaluate("i => i.src") == before:
+            problems.append(f"animation {n}: a tap on next frame did not step it")
+    return touched, problems
+
+
 def pages(build):
     skip = {"genindex.html", "search.html"}
     return sorted(
@@ -115,36 +298,50 @@ def pages(build):
     )
 
 
-def check(browser, path, build, shots):
-    context = browser.new_context(viewport={"width": 1280, "height": 900}, service_workers="block")
-    errors, failed, widget_requests, sockets, pages_opened = [], [], [], [], []
+def offline_context(browser, **options):
+    """A browser context cut off from the network (see the module's docstring); its
+    problems() lists every attempt to reach out."""
+    context = browser.new_context(service_workers="block", **options)
+    net = {"failed": [], "widget_requests": [], "sockets": [], "pages": []}
 
     def only_files(route):
         url = route.request.url
         if any(name in url for name in WIDGET_MANAGER):
-            widget_requests.append(url[:120])
+            net["widget_requests"].append(url[:120])
         if url.startswith(("file://", "data:")):
             route.continue_()
         else:
-            failed.append(url[:120])
+            net["failed"].append(url[:120])
             route.abort()
 
     def no_sockets(socket):
-        sockets.append(socket.url[:120])
+        net["sockets"].append(socket.url[:120])
         socket.close()
 
     context.route("**/*", only_files)
     context.route_web_socket(re.compile(".*"), no_sockets)
-    context.on("page", lambda p: pages_opened.append(p))
-    page = context.new_page()
-    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    context.on("requestfailed", lambda r: failed.append(r.url[:120]))
-    loaded = []
-    page.on("requestfinished", lambda r: loaded.append(r.url))
-    page.goto(path.as_uri(), wait_until="load")
-    page.wait_for_load_state("networkidle")
-    math = page.evaluate(TYPESET)
+    context.on("page", lambda p: net["pages"].append(p))
+    context.on("requestfailed", lambda r: net["failed"].append(r.url[:120]))
+    return context, net
+
+
+def network_problems(net):
+    problems = []
+    if net["widget_requests"]:
+        problems.append(
+            f"asked for the widget manager's scripts: {sorted(set(net['widget_requests']))[:3]}"
+        )
+    if net["sockets"]:
+        problems.append(f"opened WebSockets: {sorted(set(net['sockets']))[:3]}")
+    if len(net["pages"]) > 1:
+        problems.append(f"opened {len(net['pages']) - 1} more pages or popups")
+    if net["failed"]:
+        problems.append(f"requests refused or failed: {sorted(set(net['failed']))[:5]}")
+    return problems
+
+
+def settle(page, errors):
+    """Wait for the widget views and the static panels to draw; the widget counts."""
     widgets = page.evaluate(WIDGETS)
     if widgets["views"]:  # the widget manager renders after load; give it time
         try:
@@ -159,6 +356,30 @@ def check(browser, path, build, shots):
         except PlaywrightTimeout:
             errors.append(f"widgets still not rendered after {SETTLE_MS / 1000:.0f} s")
         widgets = page.evaluate(WIDGETS)
+    try:  # check_panels names a panel that never draws; here it is only waited for
+        page.wait_for_function(
+            "() => [...document.querySelectorAll('.book-panel')]"
+            ".every(r => r.dataset.ready === 'true')",
+            timeout=10_000,
+        )
+    except PlaywrightTimeout:
+        pass
+    return widgets
+
+
+def check(browser, path, build, shots, axe):
+    context, net = offline_context(browser, viewport=DESKTOP)
+    errors = []
+    page = context.new_page()
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    loaded = []
+    page.on("requestfinished", lambda r: loaded.append(r.url))
+    page.goto(path.as_uri(), wait_until="load")
+    page.wait_for_load_state("networkidle")
+    math = page.evaluate(TYPESET)
+    widgets = settle(page, errors)
+    violations = run_axe(page, axe)
     broken_images = page.evaluate(IMAGES)
     animations = page.evaluate(ANIMATIONS)
     name = str(path.relative_to(build)).replace("/", "_").removesuffix(".html")
@@ -171,21 +392,12 @@ def check(browser, path, build, shots):
     solutions = page.evaluate(SOLUTIONS) if chapter else []
     if solutions:
         page.screenshot(path=shots / f"{name}_solutions.png", full_page=True)
+    overflow = overflowing(page)
     context.close()
 
-    problems = []
-    if widget_requests:
-        problems.append(
-            f"asked for the widget manager's scripts: {sorted(set(widget_requests))[:3]}"
-        )
-    if sockets:
-        problems.append(f"opened WebSockets: {sorted(set(sockets))[:3]}")
-    if len(pages_opened) > 1:
-        problems.append(f"opened {len(pages_opened) - 1} more pages or popups")
+    problems = network_problems(net)
     if errors:
         problems.append(f"JavaScript errors: {errors[:3]}")
-    if failed:
-        problems.append(f"requests refused or failed: {sorted(set(failed))[:5]}")
     if broken_images:
         problems.append(f"images that did not load: {broken_images[:3]}")
     if not math["mathjax"]:
@@ -211,6 +423,9 @@ def check(browser, path, build, shots):
     problems += panel_problems + module_problems
     if page_has_module and not panels:
         problems.append("loads the panels' module but shows no panel")
+    problems += axe_problems(violations, "1280x900") + overflow_problems(overflow, "1280x900")
+    phone, phone_problems = check_phone(browser, path, axe, shots, name)
+    problems += phone_problems
     report = {
         "page": name,
         "solutions": len(solutions),
@@ -222,6 +437,9 @@ def check(browser, path, build, shots):
         "widget_figures": widgets["figures"],
         "panels": panels,
         "module": module,
+        "axe": {"1280x900": violations, "390x844": phone["violations"]},
+        "overflow": {"1280x900": overflow, "390x844": phone["overflow"]},
+        "touched": phone["touched"],
         "files": page_files(path, loaded),
         "problems": problems,
     }
@@ -590,12 +808,90 @@ def panel_lines(report):
     return lines
 
 
+def reading_lines(report):
+    """The report's lines on axe (every impact counted) and on blocks wider than the column."""
+    lines = []
+    for size, violations in report["axe"].items():
+        by_impact = {}
+        for v in violations:
+            by_impact[v["impact"]] = by_impact.get(v["impact"], 0) + 1
+        found = report["overflow"][size]
+        lines.append(
+            f"       {size}: axe {by_impact or 'clean'};"
+            f" {len(found['blocks'])} blocks wider than the column"
+            f" {overflow_counts(found) or ''}; {found['scrolling_equations']} equations"
+            f" scrolling in their own box; page {found['scroll_width']} px wide"
+        )
+    lines.append(f"       touch: {report['touched']} sliders and players tapped")
+    return lines
+
+
+# ------------------------------------------------------------------ the checks checked
+# Before the book, the reading checks run on small pages built to fail them: an unlabelled
+# slider, a code block wider than its column, a page wider than the phone; and on one page
+# that passes. A check that passes what it should fail stops the run.
+
+SELF_TEST_PAGE = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1"><title>{name}</title>
+<style>article {{ max-width: 40em; }} pre {{ overflow-x: auto; }}</style></head>
+<body><main><h1>{name}</h1><article><p>A page of the self-test.</p>{body}</article></main>
+</body></html>"""
+SELF_TESTS = {  # page: (body, what must be reported at 1280 px, and at 390 px)
+    "unlabelled-slider": (
+        '<input type="range" min="0" max="10" value="3">',
+        "axe critical label",
+        "axe critical label",
+    ),
+    "wide-code": (
+        '<div class="highlight"><pre>' + "wide_name = " + "x" * 300 + "</pre></div>",
+        "blocks wider than their column",
+        "blocks wider than their column",
+    ),
+    "wide-page": ('<div style="width: 1000px">wide</div>', None, "scrolls sideways"),
+    "clean": ('<label for="s">Angle</label> <input id="s" type="range">', None, None),
+}
+
+
+def reading_problems(browser, path, axe, phone):
+    """axe and the overflow check on one page at one size, as the book's pages get them."""
+    options = PHONE if phone else {"viewport": DESKTOP}
+    context, net = offline_context(browser, **options)
+    page = context.new_page()
+    page.goto(path.as_uri(), wait_until="load")
+    size = "390x844" if phone else "1280x900"
+    violations = run_axe(page, axe, AXE_PHONE if phone else None)
+    problems = axe_problems(violations, size) + network_problems(net)
+    problems += overflow_problems(overflowing(page), size, sideways=phone)
+    context.close()
+    return problems
+
+
+def self_test(browser, axe):
+    """Lines of the self-test's report and whether every check failed what it should."""
+    lines, ok = [], True
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, (body, *expected) in SELF_TESTS.items():
+            path = Path(tmp) / f"{name}.html"
+            path.write_text(SELF_TEST_PAGE.format(name=name, body=body))
+            for phone, want in zip((False, True), expected, strict=True):
+                found = reading_problems(browser, path, axe, phone)
+                good = any(want in f for f in found) if want else not found
+                ok &= good
+                lines.append(
+                    f"self-test {'ok' if good else 'FAIL'}: {name} at"
+                    f" {'390' if phone else '1280'} px: expected"
+                    f" {want or 'no problem'!r}, got {found or 'no problem'}"
+                )
+    return lines, ok
+
+
 def main(build=Path("book/_build/html")):
-    build = Path(build).resolve()
-    if not (build / "index.html").exists():
+    only_self_test = build == "--self-test"
+    build = Path("book/_build/html" if only_self_test else build).resolve()
+    if not only_self_test and not (build / "index.html").exists():
         sys.exit(f"no built book in {build}: run make book first")
     shots = build.parent / "screenshots"
-    shots.mkdir(exist_ok=True)
+    shots.mkdir(parents=True, exist_ok=True)
     for old in shots.glob("*_panel*.png"):  # panel screenshots of an earlier run
         old.unlink()
     reports = []
@@ -605,10 +901,16 @@ def main(build=Path("book/_build/html")):
             f"CHROMIUM={chromium!r} is not an executable browser: run make test-browser,"
             " which finds one, or set CHROMIUM to a Chromium or Chrome"
         )
+    axe = fetch_axe.axe_source(fetch_axe.fetch())
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium, args=ARGS)
+        tested, tested_ok = self_test(browser, axe)
+        print("\n".join(tested))
+        if not tested_ok or only_self_test:
+            browser.close()
+            sys.exit(0 if tested_ok else "the reading checks passed a page made to fail them")
         for path in pages(build):
-            reports.append(check(browser, path, build, shots))
+            reports.append(check(browser, path, build, shots, axe))
         browser.close()
     weigh(reports)
     lines = []
@@ -620,7 +922,7 @@ def main(build=Path("book/_build/html")):
             f" {r['solutions']} solutions opened ({r['solution_figures']} figures),"
             f" images {'ok' if r['images_ok'] else 'BROKEN'}"
         )
-        lines += panel_lines(r)
+        lines += panel_lines(r) + reading_lines(r)
         lines += [f"       {problem}" for problem in r["problems"]]
     text = "\n".join(lines)
     (shots / "report.txt").write_text(text + "\n")
