@@ -16,7 +16,16 @@ the page has fewer than four solutions or none with a figure. Full-page screensh
 chapters, one with the solutions open), screenshots of each panel before and after a slider
 move, and a report go to ``book/_build/screenshots/``.
 
+Every page is also read at 1280x900 and on a phone (390x844, touch, a mobile viewport; its own
+context, as cut off): axe-core (pinned, see tests/fetch_axe.py) fails it on a critical or
+serious violation, a code block, output, table, image, figure, panel or player wider than its
+column fails it at either size, and so does a phone page that scrolls sideways; on the phone
+each panel's slider and each player's next-frame button is tapped and must change the picture.
+Before the book, these reading checks run on small pages made to fail them (see "the checks
+checked" below); a check that passes one of them stops the run.
+
 Usage: python tests/browser.py [BUILD_DIR]   (default book/_build/html)
+       python tests/browser.py --self-test   (only the checks checked)
 """
 
 import json
