@@ -38,6 +38,7 @@ from urllib.parse import unquote, urlparse
 
 import fetch_axe
 import numpy as np
+from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from playwright.sync_api import sync_playwright
 
@@ -241,14 +242,32 @@ def check_phone(browser, path, axe, shots, name):
     errors = []
     page = context.new_page()
     page.on("pageerror", lambda e: errors.append(str(e)))
-    page.goto(path.as_uri(), wait_until="load")
-    page.wait_for_load_state("networkidle")
-    settle(page, errors)
-    violations = run_axe(page, axe, AXE_PHONE)
-    page.screenshot(path=shots / f"{name}_phone.png")
-    touched, touch_problems = check_touch(page)
-    page.evaluate(OPEN_SOLUTIONS)
-    found = overflowing(page)
+    try:
+        page.goto(path.as_uri(), wait_until="load")
+        try:  # a busy machine may keep fonts loading past the wait; the checks below still run
+            page.wait_for_load_state("networkidle", timeout=SETTLE_MS)
+        except PlaywrightTimeout:
+            pass
+        page.wait_for_load_state("load")  # a page that redirects (index.html) has moved on
+        settle(page, errors)
+        violations = run_axe(page, axe, AXE_PHONE)
+        page.screenshot(path=shots / f"{name}_phone.png")
+        touched, touch_problems = check_touch(page)
+        page.evaluate(OPEN_SOLUTIONS)
+        found = overflowing(page)
+    except PlaywrightError as e:  # reported as the page's failure, not the run's end
+        context.close()
+        first = str(e).splitlines()[0]
+        return {
+            "violations": [],
+            "overflow": {
+                "blocks": [],
+                "scrolling_equations": 0,
+                "scroll_width": 0,
+                "inner_width": 0,
+            },
+            "touched": 0,
+        }, [f"the phone's check stopped: {first}"]
     context.close()
     problems = network_problems(net) + [f"JavaScript errors on the phone: {errors[:3]}"] * bool(
         errors
