@@ -48,6 +48,7 @@ sphinx:
     offline_assets: _ext
     print_edition: _ext
     zmq_wakeup: _ext  # the stall's fix: a send on a kernel's socket wakes a wait on it
+    reading: _ext
   extra_extensions:
     - sphinx-mathjax-offline
   config:
@@ -71,6 +72,13 @@ sphinx:
       - offline_assets
       - print_edition
       - zmq_wakeup
+      - reading
+    # readable by assistive technology and on a phone: the theme's search and colour-mode
+    # buttons named as they read (_templates), blocks that fit the column (_static/reading.css),
+    # the citation list's entries list items (_ext/reading.py)
+    templates_path: ["_templates"]
+    html_static_path: ["_static"]
+    html_css_files: ["reading.css"]
     nb_render_markdown_format: myst
     html_context:
       default_mode: light  # an empty mode makes the theme log an error on a first visit
