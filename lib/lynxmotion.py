@@ -580,7 +580,8 @@ def pitch_arcs(positions):
     shoulder and ``beta = atan2(p_z - d1, w)`` (``w = +-sqrt(p_x^2 + p_y^2)``, the family).
     The family reaches where that distance lies within ``[|a3 - a4|, a3 + a4]``: at most two
     arcs of pitch per family. (:func:`ik_batch` counts a wrist within :data:`EDGE_TOL` of
-    that span as on it, so the ends of an arc are solved despite rounding.)
+    that span as on it, and so does this span: at full reach an arc is a window of a few
+    microradians, not a point that rounding may lose.)
 
     Parameters
     ----------
@@ -606,7 +607,11 @@ def pitch_arcs(positions):
     rho = np.hypot(p[..., 0], p[..., 1])
     h = p[..., 2] - D1
     dist = np.hypot(rho, h)
-    longest, shortest = A3 + A4, abs(A3 - A4)
+    # ik_batch solves a wrist up to EDGE_TOL beyond the links' reach. At full reach that
+    # allowance is a window of microradians of pitch, which the arcs must hold too, or a
+    # point ik solves would show no arc; half of it keeps an arc's ends (rounded) inside it.
+    slack = EDGE_TOL / 2
+    longest, shortest = A3 + A4 + slack, max(abs(A3 - A4) - slack, 0.0)
     at_shoulder = dist == 0
     with np.errstate(divide="ignore", invalid="ignore"):
         scale = np.where(at_shoulder, 1.0, 2 * D5 * dist)

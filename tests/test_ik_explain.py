@@ -114,3 +114,39 @@ def test_bad_input_names_the_argument():
         L.merge_arcs([[1.0, 0.0]])
     with pytest.raises(ValueError, match="arcs"):
         L.format_arcs([1.0, 2.0])
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_points_at_full_reach_have_their_window_of_pitch(seed):
+    # a point a3 + a4 + d5 from the shoulder (and within ik's EDGE_TOL of it) is reached by
+    # the stretched arm alone: its arcs are windows of microradians that ik solves, and a
+    # point beyond the tolerance has none
+    rng = np.random.default_rng(100 + seed)
+    n = 400
+    az = rng.uniform(-np.pi, np.pi, n)
+    el = rng.uniform(-np.pi / 2, np.pi / 2, n)
+    el[:20] = np.pi / 2  # straight up and down the base axis
+    el[20:40] = -np.pi / 2
+    direction = np.column_stack([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    full = L.A3 + L.A4 + L.D5
+    shoulder = np.array([0.0, 0.0, L.D1])
+    for extra, reached in ((0.0, True), (3e-13, True), (-3e-13, True), (1e-9, False)):
+        p = shoulder + (full + extra) * direction
+        found = L.pitch_arcs(p)
+        assert np.array_equal(found.ok.any(axis=-1), np.full(n, reached))
+        rows, slots = np.nonzero(found.ok)
+        arcs = found.arcs[rows, slots]
+        middle = arcs.mean(axis=-1)
+        assert _solvable(p[rows], middle).all()
+        for end, beyond in ((0, -1e-5), (1, 1e-5)):
+            past = arcs[:, end] + beyond
+            assert not _solvable(p[rows], past).any()
+
+
+def test_the_explanation_at_full_reach_names_the_pitch_that_reaches():
+    # straight above the shoulder at full reach: only the pitch along the arm reaches
+    p = [0.0, 0.0, L.D1 + L.A3 + L.A4 + L.D5]
+    assert _solvable(np.array([p]), np.array([0.0])).all()
+    told = L.ik_explain(p, np.radians(5))
+    assert told.reason == "reach"
+    assert abs(told.nearest_pitch) < 1e-5

@@ -138,7 +138,9 @@ export function rrrIk(x, y, alpha) {
 export function pitchArcs(p) {
   const [A3, A4, D1, D5] = [ARM.a3, ARM.a4, ARM.d1, ARM.d5];
   const rho = Math.hypot(p[0], p[1]), h = p[2] - D1, dist = Math.hypot(rho, h);
-  const longest = A3 + A4, shortest = Math.abs(A3 - A4);
+  // the reach widened by half of ik's edgeTol, as lynxmotion.pitch_arcs widens it
+  const slack = ARM.edgeTol / 2;
+  const longest = A3 + A4 + slack, shortest = Math.max(Math.abs(A3 - A4) - slack, 0);
   let sHi, sLo;
   if (dist === 0) {
     sHi = D5 <= longest ? Infinity : -Infinity;
