@@ -84,7 +84,7 @@ def figure_counts(notebook):
             if "image/png" in data or "image/jpeg" in data:
                 images += 1
                 has_image = True
-            elif "frames[0]" in "".join(data.get("text/html", "")):
+            elif 'class="anim-frames"' in "".join(data.get("text/html", "")):
                 animations += 1
             elif "application/vnd.jupyter.widget-view+json" in data:
                 panels += 1

@@ -103,7 +103,18 @@ BUG_ROOMS = {
 # math room computes, and the subjects share only the player
 PLOTTING_ROOMS = {
     "plotting/__init__": {"lib.plotting.*"},
-    "plotting/player": {"re", "html", "matplotlib", "IPython"},
+    # PIL is matplotlib's own dependency; IPython shows the player in a notebook
+    "plotting/player": {
+        "base64",
+        "html",
+        "io",
+        "itertools",
+        "json",
+        "re",
+        "matplotlib",
+        "PIL",
+        "IPython",
+    },
     "plotting/arm": {"numpy", "matplotlib", "lib.lynxmotion", "lib.plotting.player"},
     "plotting/parallel": {"numpy", "matplotlib", "lib.parallel", "lib.plotting.player"},
     "plotting/bug": {"numpy", "matplotlib", "lib.bug", "lib.plotting.player"},

@@ -1,3 +1,5 @@
+import base64
+import io
 import re
 
 import matplotlib
@@ -5,8 +7,20 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
+from PIL import Image
 
 from lib import bug, lynxmotion, parallel, plotting, widgets
+
+
+def player_images(anim):
+    """The player's HTML and the frames it holds, decoded; each has the animation's size."""
+    html = plotting.animation_html(anim).data
+    frames = plotting.player.player_frames(html)
+    assert [data for data, _ in frames] == anim.frames
+    images = [Image.open(io.BytesIO(data)) for data, _ in frames]
+    assert {im.format for im in images} == {anim.format.upper()}
+    assert {im.size for im in images} == {anim.size}
+    return html, [np.asarray(im.convert("RGB")) for im in images]
 
 
 def test_draw_arm_puts_the_links_through_the_frame_origins():
@@ -27,12 +41,53 @@ def test_draw_arm_puts_the_links_through_the_frame_origins():
 
 def test_animation_has_one_frame_per_configuration_and_moves_the_arm():
     path = np.radians(np.linspace([0, 90, -90, -45, 0], [60, 45, -30, -60, 0], 4))
-    html = plotting.animation_html(plotting.animate_arm(path)).data
-    frames = re.findall(r'frames\[(\d+)\] = "(data:image/[a-z]+;base64,[^"]+)"', html)
-    assert [int(k) for k, _ in frames] == [0, 1, 2, 3]
-    assert len({image for _, image in frames}) == 4  # every step draws something new
+    anim = plotting.animate_arm(path, dpi=72, figsize=(5.4, 5.0))
     assert not plt.get_fignums()  # the figure is closed, so no stray still is shown
-    assert '<img alt="Animation of the AL5B arm through 4 postures, the gripper point' in html
+    assert anim.size == (int(5.4 * 72), 360)  # matplotlib rounds pixels down
+    html, images = player_images(anim)
+    assert len(images) == 4
+    # every step draws something new, and the arm moves more than the lossy coding blurs
+    for a, b in zip(images, images[1:], strict=False):
+        assert np.abs(a.astype(int) - b.astype(int)).max() > 100
+    assert 'alt="Animation of the AL5B arm through 4 postures, the gripper point' in html
+    # the first frame is the image the page shows before any script runs
+    first = re.search(r'<img src="data:image/\w+;base64,([^"]+)"', html).group(1)
+    assert plotting.player.player_frames(html)[0][0] == base64.b64decode(first)
+
+
+def test_the_player_names_every_control_and_labels_every_slider():
+    fig, ax = plt.subplots(figsize=(1.0, 1.0), dpi=30)
+    anim = plotting.Animation(fig, lambda k: ax.set_xlim(0, k + 1), frames=7, interval=90)
+    html = plotting.animation_html(anim).data
+    buttons = re.findall(
+        r'<button type="button" data-act="(\w+)" title="([^"]+)" '
+        r'aria-label="([^"]+)">',
+        html,
+    )
+    assert [act for act, _, _ in buttons] == ["first", "previous", "play", "next", "last"]
+    assert all(title == name for _, title, name in buttons)
+    ranges = re.findall(
+        r'<input type="range" class="anim-(\w+)" id="([^"]+)" min="0" '
+        r'max="(\d+)"',
+        html,
+    )
+    assert [(kind, int(top)) for kind, _, top in ranges] == [
+        ("frame", 6),
+        ("speed", len(plotting.player.SPEEDS) - 1),
+    ]
+    for _, ident, _ in ranges:
+        assert re.search(f'<label for="{ident}">\\w+</label>', html)
+    assert len(set(re.findall(r'id="(book-anim-\d+)"', html))) == 1  # one player, one id
+    assert html.count("<script") == 2  # the frames and the player, nothing fetched
+
+
+def test_animation_refuses_no_frames_and_unknown_formats():
+    fig, _ = plt.subplots()
+    with pytest.raises(ValueError, match="frames must be at least 1"):
+        plotting.Animation(fig, lambda k: None, frames=0)
+    with pytest.raises(ValueError, match="format must be one of"):
+        plotting.Animation(fig, lambda k: None, frames=1, format="gif")
+    plt.close(fig)
 
 
 def test_arm_panel_rejects_start_outside_the_limits():
@@ -83,9 +138,8 @@ def test_parallel_animation_moves_the_legs_and_panel_names_unreachable_legs():
     robot = parallel.Planar3RRR()
     c = robot.centroid
     poses = np.array([[c[0], c[1], 0.0], [c[0] + 30, c[1], 0.0], [c[0], c[1] + 30, 0.1]])
-    html = plotting.animation_html(plotting.animate_parallel(robot, poses)).data
-    frames = re.findall(r'frames\[(\d+)\] = "(data:image/[a-z]+;base64,[^"]+)"', html)
-    assert len({image for _, image in frames}) == 3
+    _, images = player_images(plotting.animate_parallel(robot, poses))
+    assert len({im.tobytes() for im in images}) == 3
     with pytest.raises(ValueError, match=r"pose0 = \(0, 0, 0\) is out of reach"):
         widgets.parallel_panel(robot, pose0=(0, 0, 0))
     panel = widgets.parallel_panel(robot)
@@ -115,11 +169,8 @@ def test_draw_path_colours_each_segment_by_its_mode_and_marks_switches():
 def test_bug_animation_and_panel():
     world = bug.report_world()
     result = bug.tangent_bug(world.obstacles, world.start, world.goal, sensor_range=1.0)
-    html = plotting.animation_html(
-        plotting.animate_bug(world, result, sensor_range=1.0, frames=4)
-    ).data
-    frames = re.findall(r'frames\[(\d+)\] = "(data:image/[a-z]+;base64,[^"]+)"', html)
-    assert len({image for _, image in frames}) == 4
+    _, images = player_images(plotting.animate_bug(world, result, sensor_range=1.0, frames=4))
+    assert len({im.tobytes() for im in images}) == 4
     with pytest.raises(ValueError, match="sensor_range must be one of"):
         widgets.bug_panel(sensor_range="7")
     panel = widgets.bug_panel(world="trap", planner="Bug2")

@@ -62,7 +62,7 @@ def small_player(n_frames):
 def test_animation_frames_are_the_players_frames_in_order():
     frames = print_edition.animation_frames(small_player(6))
     assert len(frames) == 6
-    assert {fmt for _, fmt in frames} == {"jpeg"}
+    assert {fmt for _, fmt in frames} == {plotting.player.FRAME_FORMAT}
     # the dot moves right: the dark pixels' mean column grows from frame to frame
     centres = []
     for data, _ in frames:
@@ -72,10 +72,9 @@ def test_animation_frames_are_the_players_frames_in_order():
     assert np.all(np.diff(centres) > 0)
 
 
-def test_animation_frames_refuse_a_gap_in_the_numbering():
-    html = 'frames[0] = "data:image/png;base64,AA=="\nframes[2] = "data:image/png;base64,AA=="'
-    with pytest.raises(ValueError, match="numbered"):
-        print_edition.animation_frames(html)
+def test_animation_frames_refuse_html_that_is_no_player():
+    with pytest.raises(ValueError, match="no animation player"):
+        print_edition.animation_frames('<div class="animation"><img src="x.png"></div>')
 
 
 def test_frame_strip_puts_the_frames_side_by_side():
@@ -188,7 +187,10 @@ def test_figure_counts_tell_figures_animations_and_panels_apart(tmp_path):
     image = {"output_type": "display_data", "data": {"image/png": "AA==", "text/plain": "F"}}
     player = {
         "output_type": "display_data",
-        "data": {"text/html": ["<script>\n", 'frames[0] = "data:..."'], "text/plain": "H"},
+        "data": {
+            "text/html": ['<div class="animation">\n', '<script class="anim-frames">'],
+            "text/plain": "H",
+        },
     }
     panel = {
         "output_type": "display_data",

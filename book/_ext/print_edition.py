@@ -1,12 +1,13 @@
 """The book in print (the LaTeX builder behind ``make pdf``): what cannot move, shown still.
 
-The HTML edition plays animations (matplotlib's JavaScript player) and draws the interactive
+The HTML edition plays animations (the book's player, lib.plotting.player) and draws the interactive
 panels (ipywidgets); a page of paper can do neither. myst-nb gives the LaTeX builder the
 player's HTML and the widget's view (``nb_mime_priority_overrides`` in ``_config.yml``), which
 the LaTeX writer would drop; this extension replaces them with images and a line that says
 what the reader is looking at and where it moves:
 
-- an animation becomes a strip of a few key frames, taken from the frames the player embeds;
+- an animation becomes a strip of a few key frames, taken from the frames the player carries
+  (``lib.plotting.player.player_frames`` reads them, as the player itself stores them);
 - a panel becomes its starting figure, as its ``Output`` widget drew it when the notebook ran,
   with the starting value of every control.
 
@@ -31,10 +32,10 @@ from sphinx_jupyterbook_latex.nodes import RootHeader
 
 logger = logging.getLogger(__name__)
 
-FRAME = re.compile(r'frames\[(\d+)\] = "data:image/(\w+);base64,([^"]*)"')
 WIDGET_VIEW = re.compile(
     r'<script type="application/vnd\.jupyter\.widget-view\+json">(.*?)</script>', re.S
 )
+ANIMATION = 'class="anim-frames"'  # the script that holds an animation player's frames
 PART = re.compile(r"^Part [IVXLC]+:\s*")
 KEY_FRAMES = 4  # an animation of at most KEY_FRAMES + 1 frames is shown whole
 GAP = 8  # white pixels between the frames of a strip
@@ -51,11 +52,14 @@ def key_frames(n, k=KEY_FRAMES):
 
 
 def animation_frames(html):
-    """The frames (bytes, format) that a matplotlib ``to_jshtml`` player embeds, in order."""
-    found = sorted((int(i), fmt, data) for i, fmt, data in FRAME.findall(html))
-    if [i for i, _, _ in found] != list(range(len(found))):
-        raise ValueError("the player's frames are not numbered 0, 1, 2, ...")
-    return [(base64.b64decode(data), fmt) for _, fmt, data in found]
+    """The frames (bytes, format) that the book's animation player holds, in order; raises
+    ``ValueError`` when ``html`` is no player."""
+    from lib.plotting.player import player_frames
+
+    frames = player_frames(html)
+    if not frames:
+        raise ValueError("the HTML holds no animation player's frames")
+    return frames
 
 
 def frame_strip(frames):
@@ -146,7 +150,7 @@ class StillOutputs(SphinxTransform):
                 # a panel's static form, offered beside its widget view: the LaTeX builder
                 # selects the view (nb_mime_priority_overrides), which is printed below
                 continue
-            if "frames[0]" in text:
+            if ANIMATION in text:
                 new = self._animation(text, folder, docname, notebook)
             elif view:
                 new = self._panel(json.loads(view.group(1))["model_id"], folder, docname, notebook)

@@ -193,7 +193,8 @@ def animate_arm(
 
     The tool point leaves a trail when ``trail`` is set; ``spheres`` are drawn as obstacles and
     ``guide`` (k, 3), if given, as a dashed line (say, the planned path). Returns the
-    ``FuncAnimation``; show it with :func:`animation_html`.
+    :class:`~lib.plotting.player.Animation` (its frames drawn); show it with
+    :func:`animation_html`.
     """
     q_path = np.asarray(q_path, dtype=float)
     fig = plt.figure(figsize=figsize, dpi=dpi)
@@ -214,7 +215,7 @@ def animate_arm(
         return [artists["links"], path_line]
 
     fig.tight_layout()
-    anim = Animation(fig, step, frames=len(q_path), interval=interval, blit=False)
+    anim = Animation(fig, step, frames=len(q_path), interval=interval)
     anim.alt = (
         f"Animation of the AL5B arm through {len(q_path)} postures"
         + (f" ({title})" if title else "")
@@ -290,7 +291,7 @@ def animate_workspace_sweep(points, q, *, interval=250, figsize=(5.4, 5.0), dpi=
         return [done, current, title]
 
     fig.tight_layout()
-    anim = Animation(fig, step, frames=len(q1_values), interval=interval, blit=False)
+    anim = Animation(fig, step, frames=len(q1_values), interval=interval)
     anim.alt = (
         "Animation of the sampled workspace filling in as the waist angle q1 sweeps its "
         f"range in {len(q1_values)} steps: the section at the current q1 in red, the "

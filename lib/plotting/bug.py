@@ -228,7 +228,7 @@ def animate_bug(
         return []
 
     fig.tight_layout()
-    anim = Animation(fig, step, frames=len(picks), interval=interval, blit=False)
+    anim = Animation(fig, step, frames=len(picks), interval=interval)
     anim.alt = (
         f"Animation of a planner's run ({result.status}, length {result.length:.2f}) at "
         f"{len(picks)} points along its path: the scan from the current point with its "

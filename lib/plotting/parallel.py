@@ -226,7 +226,7 @@ def animate_parallel(robot, poses, mode=(0, 0, 0), *, interval=120, figsize=(4.8
         return [trace, title]
 
     fig.tight_layout()
-    anim = Animation(fig, step, frames=len(poses), interval=interval, blit=False)
+    anim = Animation(fig, step, frames=len(poses), interval=interval)
     label = mode if isinstance(mode, str) else parallel.mode_label(mode)
     anim.alt = (
         f"Animation of the planar 3-RRR robot through {len(poses)} poses in working mode "
