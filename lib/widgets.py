@@ -1,11 +1,13 @@
 """Interactive panels for the notebooks, built on :mod:`lib.plotting`.
 
 Each panel is an ipywidgets box that redraws live in a kernel, and carries a second, static
-form for the built book: an HTML block with its own sliders, an SVG drawing and an inline ES
-module (``lib/panels/model.js`` and ``view.js``) that recomputes the drawing in the browser.
-The module's numbers (DH table, limits, tolerances, the 3-RRR geometry) are written into it
-from lib when the notebook runs, never typed twice. Jupyter front ends show the live widget;
-the book's HTML builder prefers the static form (``nb_mime_priority_overrides``).
+form for the built book: an HTML block with its own sliders, an SVG drawing and the panel's
+data, which the book's front end (:func:`front_end_script`: ``lib/panels/model.js`` and
+``view.js``, served once from the book's ``_static`` folder to every page with a panel) reads
+to recompute the drawing in the browser. The data's numbers (DH table, limits, tolerances, the
+3-RRR geometry) are written from lib when the notebook runs, never typed twice. Jupyter front
+ends show the live widget; the book's HTML builder prefers the static form
+(``nb_mime_priority_overrides``).
 Where the computation is too heavy for the page (the planners), :func:`scene_panel` runs it
 over every slider state at build time and the page picks among the results.
 
@@ -32,6 +34,16 @@ from lib._checks import choice, point
 SLIDER_STYLE = {"description_width": "90px"}
 SLIDER_LAYOUT = {"width": "440px"}
 FRONT_END = Path(__file__).with_name("panels")
+#: the front end's file name in the book's _static folder (book/_ext/offline_assets.py)
+PANEL_SCRIPT = "book-panels.js"
+
+
+def front_end_script():
+    """The static panels' front end as one classic script: the model (``model.js``) and the
+    view (``view.js``), which mounts every ``.book-panel`` of the page when it runs. Load it
+    with ``defer`` (a module script would be refused from ``file://`` pages)."""
+    parts = [(FRONT_END / name).read_text() for name in ("model.js", "view.js")]
+    return '(() => {\n"use strict";\n' + "\n".join(parts) + "})();\n"
 
 
 @dataclass(frozen=True)
@@ -159,20 +171,13 @@ _COUNT = itertools.count()
 
 def static_panel(kind, controls, title, robot=None, **data):
     """The static form of a panel: labelled HTML controls, an SVG drawing, a read-out, and
-    the inline module (model and view, with lib's data) that redraws them in the page."""
+    the panel's data (lib's tables and the panel's own) for the front end that redraws them
+    in the page (:func:`front_end_script`, which the book serves once per page)."""
     ident = f"book-panel-{kind}-{next(_COUNT)}"
     spec = {"kind": kind, "controls": [c.spec() for c in controls], **data}
     payload = {**model_data(robot), "panel": spec}
     # "</" never closes the script early
     blob = json.dumps(payload, separators=(",", ":")).replace("</", "<\\/")
-    code = "\n".join(
-        [
-            f"const ROOT_ID = {json.dumps(ident)};",
-            f"const DATA = {blob};",
-            (FRONT_END / "model.js").read_text(),
-            (FRONT_END / "view.js").read_text(),
-        ]
-    )
     rows = "".join(c.html(ident) for c in controls)
     return (
         f'<div class="book-panel" id="{ident}" data-kind="{kind}" role="group" '
@@ -184,7 +189,7 @@ def static_panel(kind, controls, title, robot=None, **data):
         f'<svg viewBox="0 0 440 400" width="440" height="400" role="img" '
         f'aria-label="{html.escape(title)}"></svg>'
         '<div class="panel-readout" aria-live="polite"></div>'
-        f'<script type="module">\n{code}\n</script></div>'
+        f'<script type="application/json" class="panel-data">{blob}</script></div>'
     )
 
 

@@ -7,7 +7,8 @@ but ``file://`` and ``data:`` is refused, every WebSocket is refused, host names
 resolve, and any such attempt fails the page. So does any request for the Jupyter widget
 manager's scripts (require.js, embed-amd.js), which the book does not ship: no page needs them.
 A page also fails when it logs a JavaScript error, a request fails, an image does not load,
-math is left untypeset, an animation's controls are missing or stepping does not change its
+math is left untypeset, an animation's controls are missing or unnamed (every button an
+accessible name, every slider a label) or stepping it by button or key does not change its
 frame, or a widget view is not rendered, an image has no alt text, or a panel of the book does
 not answer its controls in the page as lib does (see "the static panels" below). On a chapter
 page it then opens every worked solution (a dropdown, closed until clicked) and fails when one
@@ -62,14 +63,54 @@ IMAGES = """() => [...document.images].filter(i => i.complete && i.naturalWidth 
 
 ANIMATIONS = """() => [...document.querySelectorAll('div.animation')].map(a => {
   const img = a.querySelector('img');
-  const next = a.querySelector('button[title="Next frame"]');
-  const buttons = a.querySelectorAll('.anim-buttons button').length;
-  if (!img || !next) return {ok: false, buttons: buttons, changed: false};
+  const next = a.querySelector('button[data-act="next"]');
+  const buttons = [...a.querySelectorAll('.anim-buttons button')];
+  const ranges = [...a.querySelectorAll('input[type="range"]')];
+  const label = r => (a.querySelector('label[for="' + r.id + '"]') || {}).textContent || '';
+  const unnamed = buttons.filter(b => !(b.getAttribute('aria-label') || '').trim()
+                                      || b.getAttribute('aria-label') !== b.title).length;
+  const unlabelled = ranges.filter(r => !r.id || !label(r).trim()).length;
+  const frames = JSON.parse(a.querySelector('script.anim-frames').textContent).frames.length;
+  if (!img || !next) return {ok: false, buttons: buttons.length, changed: false};
   const before = img.src;
   next.click();
   const after = img.src;
-  return {ok: buttons === 9, buttons: buttons, changed: before !== after && after.length > 100};
+  return {ok: buttons.length === 5 && ranges.length === 2 && !unnamed && !unlabelled
+              && Number(ranges[0].max) === frames - 1,
+          buttons: buttons.length, ranges: ranges.length, unnamed: unnamed,
+          unlabelled: unlabelled, frames: frames,
+          changed: before !== after && after.length > 100};
 })"""
+
+# the player by keyboard: an arrow key on the frame slider steps the frame, Enter on the play
+# button plays and pauses
+ANIMATION_KEYS = """a => {
+  const img = a.querySelector('img'), play = a.querySelector('button[data-act="play"]');
+  return {src: img.src, play: play.getAttribute('aria-label')};
+}"""
+
+
+def check_animations(page):
+    """Step every animation by button and by keyboard; its controls must be named."""
+    found = page.evaluate(ANIMATIONS)
+    for n, a in enumerate(found):
+        root = page.locator("div.animation").nth(n)
+        before = root.evaluate(ANIMATION_KEYS)
+        root.locator("input.anim-frame").focus()
+        page.keyboard.press("ArrowRight")
+        stepped = root.evaluate(ANIMATION_KEYS)
+        root.locator('button[data-act="play"]').focus()
+        page.keyboard.press("Enter")
+        playing = root.evaluate(ANIMATION_KEYS)
+        page.keyboard.press("Enter")
+        paused = root.evaluate(ANIMATION_KEYS)
+        a["keyboard"] = (
+            stepped["src"] != before["src"]
+            and playing["play"] == "Pause"
+            and paused["play"] == "Play"
+        )
+    return found
+
 
 WIDGETS = """() => {
   const kind = 'script[type="application/vnd.jupyter.widget-view+json"]';
@@ -160,7 +201,7 @@ def check(browser, path, build, shots):
             errors.append(f"widgets still not rendered after {SETTLE_MS / 1000:.0f} s")
         widgets = page.evaluate(WIDGETS)
     broken_images = page.evaluate(IMAGES)
-    animations = page.evaluate(ANIMATIONS)
+    animations = check_animations(page)
     name = str(path.relative_to(build)).replace("/", "_").removesuffix(".html")
     panels, panel_problems = check_panels(page, name, shots, PANEL_RNG)
     panel_problems += images_without_alt(page)
@@ -192,7 +233,7 @@ def check(browser, path, build, shots):
         problems.append("MathJax did not load")
     elif math["untypeset"] or math["raw"]:
         problems.append(f"math left untypeset: {math['untypeset']} elements, raw {math['raw']}")
-    bad_animations = [a for a in animations if not (a["ok"] and a["changed"])]
+    bad_animations = [a for a in animations if not (a["ok"] and a["changed"] and a["keyboard"])]
     if bad_animations:
         problems.append(f"animations without working controls: {bad_animations}")
     if widgets["rendered"] < widgets["views"] or widgets["figures"] < widgets["views"]:
@@ -236,7 +277,7 @@ def check(browser, path, build, shots):
 
 STATES = 50
 PANEL_RNG = np.random.default_rng(2026)  # the random slider states, the same on every run
-MAX_PAGE_BYTES = 5_000_000
+MAX_PAGE_BYTES = 2_000_000
 MODULE_SAMPLES = 10_000
 MODULE_TOL = 1e-9
 
@@ -384,8 +425,7 @@ def check_panels(page, name, shots, rng):
             continue
         kind = root.get_attribute("data-kind")
         panel_data = page.evaluate(
-            "r => JSON.parse(r.querySelector('script').textContent"
-            ".match(/const DATA = (.*);\\n/)[1]).panel",
+            "r => JSON.parse(r.querySelector('script.panel-data').textContent).panel",
             root,
         )
         controls = page.evaluate(PANEL_CONTROLS, root)
@@ -555,26 +595,37 @@ def page_files(path, loaded):
     return {str(f): f.stat().st_size for f in files if f.is_file()}
 
 
+KINDS = {".html": "html", ".js": "scripts", ".mjs": "scripts"}
+KINDS.update(dict.fromkeys((".png", ".jpg", ".jpeg", ".webp", ".gif", ".svg"), "images"))
+
+
 def weigh(reports):
-    """Each page's own weight: its HTML with the inline scripts, its images and every script
-    it loads beyond the theme that every page shares (MathJax, icons, styles; counted once
-    as the book's, since the browser keeps it from page to page). Over 5 MB fails."""
+    """Each page's own weight: its HTML (with the animations' frames and the panels' data
+    inline), its images and every script it loads beyond the theme that every page shares
+    (MathJax, icons, styles; counted once as the book's, since the browser keeps it from page
+    to page). Over 2 MB fails."""
     shared = set.intersection(*(set(r["files"]) for r in reports)) if len(reports) > 1 else set()
     book = sum(reports[0]["files"][f] for f in shared)
     for r in reports:
-        r["bytes"] = sum(size for f, size in r.pop("files").items() if f not in shared)
+        own = {f: size for f, size in r.pop("files").items() if f not in shared}
+        r["weight"] = {"html": 0, "images": 0, "scripts": 0, "other": 0}
+        for f, size in own.items():
+            r["weight"][KINDS.get(Path(f).suffix.lower(), "other")] += size
+        r["bytes"] = sum(own.values())
         r["shared_bytes"] = book
         if r["bytes"] > MAX_PAGE_BYTES:
             r["problems"].append(
-                f"weighs {r['bytes'] / 1e6:.2f} MB with its own scripts and images, over 5 MB"
+                f"weighs {r['bytes'] / 1e6:.2f} MB with its own scripts and images, over"
+                f" {MAX_PAGE_BYTES / 1e6:g} MB"
             )
 
 
 def panel_lines(report):
     """The report's lines on a page's panels, its module check and its weight."""
     lines = [
-        f"       {report['bytes'] / 1e6:.2f} MB with its own scripts and images"
-        f" (+ {report['shared_bytes'] / 1e6:.2f} MB of theme every page shares)"
+        f"       {report['bytes'] / 1e6:.2f} MB with its own scripts and images ("
+        + ", ".join(f"{k} {v:,} B" for k, v in report["weight"].items())
+        + f"; + {report['shared_bytes'] / 1e6:.2f} MB of theme every page shares)"
     ]
     for p in report["panels"]:
         worst = ", ".join(f"{k} {v:.2g}" for k, v in p["largest_difference"].items())

@@ -70,3 +70,26 @@ def test_print_takes_widget_views_as_figures_and_is_left_alone(pages):
     before = dict(pages["widget"]["js_files"])
     offline_assets._drop_unused_widget_scripts(_app("latex"), _page(VIEW), "widget")
     assert pages["widget"]["js_files"] == before
+
+
+def test_the_panels_script_is_written_once_into_static(tmp_path):
+    from lib import widgets
+
+    app = SimpleNamespace(builder=SimpleNamespace(format="html"), outdir=str(tmp_path))
+    offline_assets._write_panel_script(app)
+    written = tmp_path / "_static" / widgets.PANEL_SCRIPT
+    assert written.read_text() == widgets.front_end_script()
+    latex = SimpleNamespace(builder=SimpleNamespace(format="latex"), outdir=str(tmp_path / "l"))
+    offline_assets._write_panel_script(latex)
+    assert not (tmp_path / "l").exists()
+
+
+def test_only_a_page_with_a_panel_loads_the_panels_script():
+    from lib import widgets
+
+    added = []
+    app = SimpleNamespace(add_js_file=lambda name, **kw: added.append((name, kw)))
+    panel = '<div class="book-panel" id="p"><script type="application/json"></script></div>'
+    offline_assets._load_panel_script(app, "with", "page.html", {"body": panel}, None)
+    offline_assets._load_panel_script(app, "without", "page.html", {"body": "<p>text</p>"}, None)
+    assert added == [(widgets.PANEL_SCRIPT, {"loading_method": "defer"})]

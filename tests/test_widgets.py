@@ -12,7 +12,9 @@ from lib import lynxmotion, parallel, widgets
 
 
 def _data(static_html):
-    blob = re.search(r"const DATA = (.*);\n", static_html).group(1)
+    blob = re.search(
+        r'<script type="application/json" class="panel-data">(.*?)</script>', static_html
+    ).group(1)
     return json.loads(blob.replace("<\\/", "</"))
 
 
@@ -21,8 +23,24 @@ def test_panel_offers_the_widget_and_its_static_form():
     bundle = panel._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
     assert bundle["text/html"] == panel.static_html
-    assert '<script type="module">' in panel.static_html
+    # the panel carries its data, not the front end, which the book serves once per page
+    assert panel.static_html.count("<script") == 1
+    assert "function bookModel" not in panel.static_html
     plt.close("all")
+
+
+def test_the_front_end_is_one_classic_script_that_mounts_every_panel(tmp_path):
+    import shutil
+    import subprocess
+
+    code = widgets.front_end_script()
+    for part in ("model.js", "view.js"):
+        assert (widgets.FRONT_END / part).read_text() in code
+    assert "export " not in code and "import " not in code  # a module is refused on file://
+    assert 'querySelectorAll(".book-panel")' in code
+    if shutil.which("node"):  # the script parses
+        (tmp_path / "panels.js").write_text(code)
+        subprocess.run(["node", "--check", str(tmp_path / "panels.js")], check=True)
 
 
 def test_static_model_data_is_lib_s_own_tables():

@@ -1,7 +1,7 @@
 """Serve every script a chapter page needs from the book itself, so it renders with no network.
 
 MathJax comes from the sphinx-mathjax-offline package (a locked PyPI package). The book's
-panels show their static form in the page (lib.widgets: HTML controls and an inline module),
+panels show their static form in the page (lib.widgets: HTML controls and the panel's data),
 never a live widget view, so no page needs the Jupyter widgets manager or require.js: the book
 ships neither, and no page names them, not even a CDN address (myst-nb's default). A page that
 showed a widget view would draw nothing offline, so the build fails on one instead.
@@ -9,11 +9,15 @@ showed a widget view would draw nothing offline, so the build fails on one inste
 A notebook whose widget state was saved at execution but whose page holds no widget view gets
 no widget state either.
 
-Besides, the player that matplotlib embeds for animations links Font Awesome from a CDN;
-``lib.plotting.animation_html`` leaves that link out, since the theme ships the icons.
+The panels' front end (``lib.widgets.front_end_script``: the model and the view of
+``lib/panels/``) is written once into the book's ``_static`` folder, and only the pages that
+show a panel load it: a page with three panels fetches it once, not three times.
 """
 
+from pathlib import Path
+
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+PANEL = 'class="book-panel"'
 
 
 class WidgetViewError(Exception):
@@ -46,7 +50,28 @@ def _drop_unused_widget_scripts(app, doctree, docname):
         del scripts[key]
 
 
+def _write_panel_script(app):
+    """The panels' front end, into the HTML build's _static folder."""
+    if app.builder.format != "html":
+        return
+    from lib import widgets
+
+    static = Path(app.outdir) / "_static"
+    static.mkdir(parents=True, exist_ok=True)
+    (static / widgets.PANEL_SCRIPT).write_text(widgets.front_end_script())
+
+
+def _load_panel_script(app, pagename, templatename, context, doctree):
+    """The panels' script on a page that shows a panel, and on no other page."""
+    if PANEL in context.get("body", ""):
+        from lib import widgets
+
+        app.add_js_file(widgets.PANEL_SCRIPT, loading_method="defer")
+
+
 def setup(app):
     app.connect("config-inited", _no_widget_scripts, priority=900)
+    app.connect("builder-inited", _write_panel_script)
+    app.connect("html-page-context", _load_panel_script)
     app.connect("doctree-resolved", _drop_unused_widget_scripts)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
