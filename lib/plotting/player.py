@@ -38,14 +38,24 @@ FRAME_QUALITY = 75
 MIME = {"webp": "image/webp", "png": "image/png", "jpeg": "image/jpeg"}
 #: the player's speeds, as factors of the animation's own frame rate
 SPEEDS = (0.25, 0.5, 1, 2, 4)
-#: the player's buttons: (action, glyph, accessible name); the play button turns into pause
+#: the player's buttons: (action, accessible name, icon); the icons are drawn in SVG, which
+#: needs no font (few fonts hold the media-control characters)
 BUTTONS = (
-    ("first", "\u23ee", "First frame"),
-    ("previous", "\u23f4", "Previous frame"),
-    ("play", "\u25b6", "Play"),
-    ("next", "\u23f5", "Next frame"),
-    ("last", "\u23ed", "Last frame"),
+    ("first", "First frame", "M3 3h2v10H3zM13 3v10L6 8z"),
+    ("previous", "Previous frame", "M10 3v10L3 8zM11 3h2v10h-2z"),
+    ("play", "Play", "M4 3v10l9-5z"),
+    ("next", "Next frame", "M3 3h2v10H3zM6 3v10l7-5z"),
+    ("last", "Last frame", "M3 3v10l7-5zM11 3h2v10h-2z"),
 )
+PAUSE = "M4 3h3v10H4zM9 3h3v10H9z"
+
+
+def _icon(path, kind="", hidden=False):
+    return (
+        f'<svg class="anim-icon{kind}" viewBox="0 0 16 16" width="16" height="16" '
+        f'aria-hidden="true" focusable="false"{" hidden" if hidden else ""}>'
+        f'<path d="{path}" fill="currentColor"/></svg>'
+    )
 
 
 class Animation:
@@ -104,7 +114,8 @@ _IDS = itertools.count()
 STYLE = (
     ".book-player{margin:.5em 0}.book-player img{display:block;max-width:100%;height:auto}"
     ".book-player .anim-buttons{display:flex;gap:.3em;margin:.3em 0}"
-    ".book-player button{min-width:2.4em;min-height:2.2em;font-size:1em;line-height:1}"
+    ".book-player button{min-width:2.4em;min-height:2.2em;line-height:0}"
+    ".book-player svg[hidden]{display:none}"
     ".book-player .anim-range{display:flex;gap:.6em;align-items:center;margin:.2em 0}"
     ".book-player .anim-range label{width:4.5em}"
     ".book-player input[type=range]{width:min(300px,60vw)}"
@@ -124,19 +135,21 @@ SCRIPT = """(() => {
     frame.value = k;
     outputs[0].textContent = (k + 1) + " of " + frames.length;
   };
+  const playing = on => {
+    play.title = on ? "Pause" : "Play";
+    play.setAttribute("aria-label", play.title);
+    play.querySelector(".anim-icon-play").toggleAttribute("hidden", on);
+    play.querySelector(".anim-icon-pause").toggleAttribute("hidden", !on);
+  };
   const stop = () => {
     clearInterval(timer);
     timer = null;
-    play.textContent = "\\u25b6\\ufe0e";
-    play.title = "Play";
-    play.setAttribute("aria-label", "Play");
+    playing(false);
   };
   const start = () => {
     clearInterval(timer);
     timer = setInterval(() => show(k + 1), data.interval / data.speeds[speed.value]);
-    play.textContent = "\\u23f8\\ufe0e";
-    play.title = "Pause";
-    play.setAttribute("aria-label", "Pause");
+    playing(true);
   };
   const acts = {
     first: () => { stop(); show(0); },
@@ -173,10 +186,12 @@ def animation_html(anim):
     frames = [base64.b64encode(f).decode("ascii") for f in anim.frames]
     data = {"type": MIME[anim.format], "interval": anim.interval, "speeds": SPEEDS}
     data["frames"] = frames
+    icons = {act: _icon(path) for act, _, path in BUTTONS}
+    icons["play"] = _icon(BUTTONS[2][2], "-play") + _icon(PAUSE, "-pause", hidden=True)
     buttons = "".join(
         f'<button type="button" data-act="{act}" title="{name}" aria-label="{name}">'
-        f"{glyph}\ufe0e</button>"
-        for act, glyph, name in BUTTONS
+        f"{icons[act]}</button>"
+        for act, name, _ in BUTTONS
     )
     normal = SPEEDS.index(1)
     html = (
