@@ -26,6 +26,7 @@ import ipywidgets as w
 import matplotlib.colors as mcolors
 import matplotlib.pyplot as plt
 import numpy as np
+import shapely
 
 from lib import bug, lynxmotion, parallel, plotting, trajectory
 from lib._checks import choice, point
@@ -424,6 +425,19 @@ def _hex(colour):
     return mcolors.to_hex(colour)
 
 
+#: a path's points in the static planner panel: to DIGITS decimals, and without the points
+#: that lie within THIN of the line through their neighbours (a straight run keeps its two
+#: ends). The panel draws a world of about 12 units on 440 pixels, 0.03 units a pixel, so
+#: neither shows; the page carries a fifth of the points it did.
+DIGITS, THIN = 3, 1e-3
+
+
+def _thin(points):
+    if len(points) > 2:
+        points = shapely.LineString(points).simplify(THIN, preserve_topology=False).coords
+    return np.round(np.asarray(points), DIGITS).tolist()
+
+
 def _bug_scene(scene, result, safety=0.1):
     """The layers of one run for :func:`scene_panel`: the world (shared by every run on it)
     and the path, one polyline per stretch of one mode, with the mode switches."""
@@ -451,7 +465,7 @@ def _bug_scene(scene, result, safety=0.1):
         {"kind": "points", "points": [list(scene.start)], "fill": _hex("tab:green"), "size": 5},
         {"kind": "points", "points": [list(scene.goal)], "fill": _hex("tab:red"), "size": 6},
     ]
-    path = np.round(result.path, 4)
+    path = np.asarray(result.path)
     modes = list(result.modes)
     stretches, lo = [], 0
     for k in range(1, len(modes) + 1):
@@ -459,7 +473,7 @@ def _bug_scene(scene, result, safety=0.1):
             stretches.append(
                 {
                     "kind": "line",
-                    "points": path[lo : k + 1].tolist(),
+                    "points": _thin(path[lo : k + 1]),
                     "stroke": _hex(plotting.MODE_COLOURS[modes[lo]]),
                     "width": 2,
                 }
@@ -469,7 +483,7 @@ def _bug_scene(scene, result, safety=0.1):
         stretches.append(
             {
                 "kind": "points",
-                "points": path[result.switches].tolist(),
+                "points": np.round(path[result.switches], DIGITS).tolist(),
                 "fill": "#000000",
                 "size": 2.5,
             }

@@ -99,3 +99,19 @@ def test_bug_panel_holds_a_run_for_every_static_state():
     assert data["scenes"][key]["readout"] == widgets._title("Bug2", result)
     plt.close("all")
     assert np.isfinite(result.length)
+
+
+def test_the_planner_panel_thins_a_path_only_where_no_pixel_shows_it():
+    import shapely
+
+    scene, result = widgets._run("report", "Tangent Bug", "1", "0.02")
+    world, stretches = widgets._bug_scene(scene, result)
+    lines = [s["points"] for s in stretches if s["kind"] == "line"]
+    assert sum(map(len, lines)) < len(result.path) / 3  # straight runs keep their two ends
+    drawn = shapely.MultiLineString(lines)
+    rounding = 0.5 * 10**-widgets.DIGITS * np.sqrt(2)
+    gap = shapely.hausdorff_distance(drawn, shapely.LineString(result.path))
+    assert gap <= widgets.THIN + rounding
+    # each stretch starts where the one before ends, as the path does at a mode switch
+    for before, after in zip(lines, lines[1:], strict=False):
+        assert before[-1] == after[0]
