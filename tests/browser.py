@@ -601,18 +601,22 @@ KINDS.update(dict.fromkeys((".png", ".jpg", ".jpeg", ".webp", ".gif", ".svg"), "
 
 def weigh(reports):
     """Each page's own weight: its HTML (with the animations' frames and the panels' data
-    inline), its images and every script it loads beyond the theme that every page shares
-    (MathJax, icons, styles; counted once as the book's, since the browser keeps it from page
-    to page). Over 2 MB fails."""
-    shared = set.intersection(*(set(r["files"]) for r in reports)) if len(reports) > 1 else set()
-    book = sum(reports[0]["files"][f] for f in shared)
+    inline), its images and any script only it loads. What the book serves from ``_static``
+    to more than one page (the theme, MathJax, the panels' script) the browser keeps from
+    page to page: it is reported apart, as the book's. Over 2 MB fails."""
+    count = {}
     for r in reports:
-        own = {f: size for f, size in r.pop("files").items() if f not in shared}
+        for f in r["files"]:
+            count[f] = count.get(f, 0) + 1
+    shared = {f for f, n in count.items() if n > 1 and "/_static/" in f}
+    for r in reports:
+        files = r.pop("files")
+        own = {f: size for f, size in files.items() if f not in shared}
         r["weight"] = {"html": 0, "images": 0, "scripts": 0, "other": 0}
         for f, size in own.items():
             r["weight"][KINDS.get(Path(f).suffix.lower(), "other")] += size
         r["bytes"] = sum(own.values())
-        r["shared_bytes"] = book
+        r["shared_bytes"] = sum(size for f, size in files.items() if f in shared)
         if r["bytes"] > MAX_PAGE_BYTES:
             r["problems"].append(
                 f"weighs {r['bytes'] / 1e6:.2f} MB with its own scripts and images, over"
@@ -625,7 +629,7 @@ def panel_lines(report):
     lines = [
         f"       {report['bytes'] / 1e6:.2f} MB with its own scripts and images ("
         + ", ".join(f"{k} {v:,} B" for k, v in report["weight"].items())
-        + f"; + {report['shared_bytes'] / 1e6:.2f} MB of theme every page shares)"
+        + f"; + {report['shared_bytes'] / 1e6:.2f} MB of the book's shared files)"
     ]
     for p in report["panels"]:
         worst = ", ".join(f"{k} {v:.2g}" for k, v in p["largest_difference"].items())
