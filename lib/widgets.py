@@ -428,8 +428,9 @@ def _hex(colour):
 #: a path's points in the static planner panel: to DIGITS decimals, and without the points
 #: that lie within THIN of the line through their neighbours (a straight run keeps its two
 #: ends). The panel draws a world of about 12 units on 440 pixels, 0.03 units a pixel, so
-#: neither shows; the page carries a fifth of the points it did.
-DIGITS, THIN = 3, 1e-3
+#: neither shows, and two runs that differ anywhere by more than the page's 0.005 px still
+#: draw apart; the page carries a few times fewer points than it did.
+DIGITS, THIN = 4, 1e-4
 
 
 def _thin(points):

@@ -601,14 +601,14 @@ KINDS.update(dict.fromkeys((".png", ".jpg", ".jpeg", ".webp", ".gif", ".svg"), "
 
 def weigh(reports):
     """Each page's own weight: its HTML (with the animations' frames and the panels' data
-    inline), its images and any script only it loads. What the book serves from ``_static``
-    to more than one page (the theme, MathJax, the panels' script) the browser keeps from
+    inline), its images and any script only it loads. What the book serves to more than one
+    page (the theme, MathJax, the search index, the panels' script) the browser keeps from
     page to page: it is reported apart, as the book's. Over 2 MB fails."""
     count = {}
     for r in reports:
         for f in r["files"]:
             count[f] = count.get(f, 0) + 1
-    shared = {f for f, n in count.items() if n > 1 and "/_static/" in f}
+    shared = {f for f, n in count.items() if n > 1}
     for r in reports:
         files = r.pop("files")
         own = {f: size for f, size in files.items() if f not in shared}

@@ -6,6 +6,7 @@ const NS = "http://www.w3.org/2000/svg";
 function mountPanel(root) {
   const DATA = JSON.parse(root.querySelector("script.panel-data").textContent);
   const model = bookModel(DATA);
+  const { arm: ARM, rrr: RRR } = DATA;
   const { wrap, frames, fk, pitch, withinLimits, ikSlots, ik, blend, platform, rrrIk } = model;
   const panel = DATA.panel;
   const svg = root.querySelector("svg");
