@@ -483,7 +483,9 @@ def check_panels(page, name, shots, rng):
         for _ in range(STATES):
             state = _random_state(rng, controls, kind)
             shown = _evaluate_with_read(page, SET_STATE, root, state)
-            svgs.add(shown["svg"])
+            # a planner's answer is its drawing and its read-out: two runs along the same
+            # straight line with different steps draw the same path and read apart
+            svgs.add(shown["svg"] + (shown["text"] if kind == "scenes" else ""))
             slowest = max(slowest, shown["ms"])
             diffs, found, identity = _compare_state(kind, state, shown, panel_data)
             answers.add(identity)
