@@ -264,6 +264,7 @@ def check(browser, path, build, shots):
         "panels": panels,
         "module": module,
         "files": page_files(path, loaded),
+        "html": str(path.resolve()),
         "problems": problems,
     }
     return report
@@ -613,7 +614,8 @@ def weigh(reports):
     shared = {f for f, n in count.items() if n > 1}
     for r in reports:
         files = r.pop("files")
-        own = {f: size for f, size in files.items() if f not in shared}
+        # a page's own HTML stays its own, even where another page redirects to it
+        own = {f: size for f, size in files.items() if f not in shared or f == r["html"]}
         r["weight"] = {"html": 0, "images": 0, "scripts": 0, "other": 0}
         for f, size in own.items():
             r["weight"][KINDS.get(Path(f).suffix.lower(), "other")] += size
