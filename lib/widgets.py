@@ -1,11 +1,13 @@
 """Interactive panels for the notebooks, built on :mod:`lib.plotting`.
 
 Each panel is an ipywidgets box that redraws live in a kernel, and carries a second, static
-form for the built book: an HTML block with its own sliders, an SVG drawing and an inline ES
-module (``lib/panels/model.js`` and ``view.js``) that recomputes the drawing in the browser.
-The module's numbers (DH table, limits, tolerances, the 3-RRR geometry) are written into it
-from lib when the notebook runs, never typed twice. Jupyter front ends show the live widget;
-the book's HTML builder prefers the static form (``nb_mime_priority_overrides``).
+form for the built book: an HTML block with its own sliders, an SVG drawing and the panel's
+data, which the book's front end (:func:`front_end_script`: ``lib/panels/model.js`` and
+``view.js``, served once from the book's ``_static`` folder to every page with a panel) reads
+to recompute the drawing in the browser. The data's numbers (DH table, limits, tolerances, the
+3-RRR geometry) are written from lib when the notebook runs, never typed twice. Jupyter front
+ends show the live widget; the book's HTML builder prefers the static form
+(``nb_mime_priority_overrides``).
 Where the computation is too heavy for the page (the planners), :func:`scene_panel` runs it
 over every slider state at build time and the page picks among the results.
 
@@ -29,6 +31,7 @@ import ipywidgets as w
 import matplotlib.colors as mcolors
 import matplotlib.pyplot as plt
 import numpy as np
+import shapely
 
 from lib import bug, lynxmotion, parallel, plotting, trajectory
 from lib._checks import choice, point
@@ -37,6 +40,16 @@ from lib._checks import choice, point
 SLIDER_STYLE = {"description_width": "90px"}
 SLIDER_LAYOUT = {"width": "440px"}
 FRONT_END = Path(__file__).with_name("panels")
+#: the front end's file name in the book's _static folder (book/_ext/offline_assets.py)
+PANEL_SCRIPT = "book-panels.js"
+
+
+def front_end_script():
+    """The static panels' front end as one classic script: the model (``model.js``) and the
+    view (``view.js``), which mounts every ``.book-panel`` of the page when it runs. Load it
+    with ``defer`` (a module script would be refused from ``file://`` pages)."""
+    parts = [(FRONT_END / name).read_text() for name in ("model.js", "view.js")]
+    return '(() => {\n"use strict";\n' + "\n".join(parts) + "})();\n"
 
 
 @dataclass(frozen=True)
@@ -167,20 +180,13 @@ _COUNT = itertools.count()
 
 def static_panel(kind, controls, title, robot=None, **data):
     """The static form of a panel: labelled HTML controls, an SVG drawing, a read-out, and
-    the inline module (model and view, with lib's data) that redraws them in the page."""
+    the panel's data (lib's tables and the panel's own) for the front end that redraws them
+    in the page (:func:`front_end_script`, which the book serves once per page)."""
     ident = f"book-panel-{kind}-{next(_COUNT)}"
     spec = {"kind": kind, "controls": [c.spec() for c in controls], **data}
     payload = {**model_data(robot), "panel": spec}
     # "</" never closes the script early
     blob = json.dumps(payload, separators=(",", ":")).replace("</", "<\\/")
-    code = "\n".join(
-        [
-            f"const ROOT_ID = {json.dumps(ident)};",
-            f"const DATA = {blob};",
-            (FRONT_END / "model.js").read_text(),
-            (FRONT_END / "view.js").read_text(),
-        ]
-    )
     rows = "".join(c.html(ident) for c in controls)
     return (
         f'<div class="book-panel" id="{ident}" data-kind="{kind}" role="group" '
@@ -192,7 +198,7 @@ def static_panel(kind, controls, title, robot=None, **data):
         f'<svg viewBox="0 0 440 400" width="440" height="400" role="img" '
         f'aria-label="{html.escape(title)}"></svg>'
         '<div class="panel-readout" aria-live="polite"></div>'
-        f'<script type="module">\n{code}\n</script></div>'
+        f'<script type="application/json" class="panel-data">{blob}</script></div>'
     )
 
 
@@ -595,6 +601,20 @@ def _hex(colour):
     return mcolors.to_hex(colour)
 
 
+#: a path's points in the static planner panel: to DIGITS decimals, and without the points
+#: that lie within THIN of the line through their neighbours (a straight run keeps its two
+#: ends). The panel draws a world of about 12 units on 440 pixels, 0.03 units a pixel, so
+#: neither shows, and two runs that differ anywhere by more than the page's 0.005 px still
+#: draw apart; the page carries a few times fewer points than it did.
+DIGITS, THIN = 4, 1e-4
+
+
+def _thin(points):
+    if len(points) > 2:
+        points = shapely.LineString(points).simplify(THIN, preserve_topology=False).coords
+    return np.round(np.asarray(points), DIGITS).tolist()
+
+
 def _bug_scene(scene, result, safety=0.1):
     """The layers of one run for :func:`scene_panel`: the world (shared by every run on it)
     and the path, one polyline per stretch of one mode, with the mode switches."""
@@ -622,7 +642,7 @@ def _bug_scene(scene, result, safety=0.1):
         {"kind": "points", "points": [list(scene.start)], "fill": _hex("tab:green"), "size": 5},
         {"kind": "points", "points": [list(scene.goal)], "fill": _hex("tab:red"), "size": 6},
     ]
-    path = np.round(result.path, 4)
+    path = np.asarray(result.path)
     modes = list(result.modes)
     stretches, lo = [], 0
     for k in range(1, len(modes) + 1):
@@ -630,7 +650,7 @@ def _bug_scene(scene, result, safety=0.1):
             stretches.append(
                 {
                     "kind": "line",
-                    "points": path[lo : k + 1].tolist(),
+                    "points": _thin(path[lo : k + 1]),
                     "stroke": _hex(plotting.MODE_COLOURS[modes[lo]]),
                     "width": 2,
                 }
@@ -640,7 +660,7 @@ def _bug_scene(scene, result, safety=0.1):
         stretches.append(
             {
                 "kind": "points",
-                "points": path[result.switches].tolist(),
+                "points": np.round(path[result.switches], DIGITS).tolist(),
                 "fill": "#000000",
                 "size": 2.5,
             }

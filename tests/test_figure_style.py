@@ -18,6 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.legend import Legend  # noqa: E402
 from matplotlib.text import Text  # noqa: E402
 
@@ -436,11 +437,10 @@ def flowcharts(seed):
 
 
 def _animation(anim, frame):
-    fig = anim.figure
-    fig.book_animation = anim  # kept alive while the figure is
-    fig.canvas.draw()  # the first draw starts the animation at frame 0
-    anim._func(frame)  # then the frame the book's player shows at ``frame``
-    return fig
+    # closed once its frames were drawn: on a canvas again, at the frame the player shows
+    FigureCanvasAgg(anim.figure)
+    anim.func(frame)
+    return anim.figure
 
 
 def arm_animation(seed):

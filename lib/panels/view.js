@@ -1,22 +1,28 @@
-// Static panels: the controls of DATA.panel drive an SVG drawing and a readout, computed by
-// the model above. One module per panel output; ROOT_ID is the panel's element.
+// Static panels: the controls of a panel's DATA.panel drive an SVG drawing and a readout,
+// computed by the model above. mountPanel(root) brings one panel to life; every panel of the
+// page is mounted once the page is parsed (the script is loaded with defer).
 
 const NS = "http://www.w3.org/2000/svg";
-const root = document.getElementById(ROOT_ID);
-const panel = DATA.panel;
-const svg = root.querySelector("svg");
-const readout = root.querySelector(".panel-readout");
-const deg = Math.PI / 180;
+function mountPanel(root) {
+  const DATA = JSON.parse(root.querySelector("script.panel-data").textContent);
+  const model = bookModel(DATA);
+  const { arm: ARM, rrr: RRR } = DATA;
+  const { wrap, frames, fk, pitch, withinLimits, ikSlots, ik, blend, platform, rrrIk,
+          ikExplain, pitchesWithinLimits } = model;
+  const panel = DATA.panel;
+  const svg = root.querySelector("svg");
+  const readout = root.querySelector(".panel-readout");
+  const deg = Math.PI / 180;
 
-function el(name, attrs, parent = svg) {
+  function el(name, attrs, parent = svg) {
   const node = document.createElementNS(NS, name);
   for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, v);
   parent.appendChild(node);
   return node;
-}
-const pts = list => list.map(p => `${p[0].toFixed(2)},${p[1].toFixed(2)}`).join(" ");
-const fmt = (x, digits) => (Math.abs(x) < 0.5 * 10 ** -digits ? 0 : x).toFixed(digits);
-function values() {
+  }
+  const pts = list => list.map(p => `${p[0].toFixed(2)},${p[1].toFixed(2)}`).join(" ");
+  const fmt = (x, digits) => (Math.abs(x) < 0.5 * 10 ** -digits ? 0 : x).toFixed(digits);
+  function values() {
   const out = {};
   for (const c of panel.controls) {
     const input = root.querySelector(`[name="${c.name}"]`);
@@ -27,26 +33,26 @@ function values() {
     if (shown) shown.textContent = c.kind === "slider" ? fmt(out[c.name], c.digits) : out[c.name];
   }
   return out;
-}
-function clear() { while (svg.firstChild) svg.removeChild(svg.firstChild); }
-function text(x, y, s, attrs = {}) {
+  }
+  function clear() { while (svg.firstChild) svg.removeChild(svg.firstChild); }
+  function text(x, y, s, attrs = {}) {
   const t = el("text", { x, y, "font-size": 12, "font-family": "sans-serif", ...attrs });
   t.textContent = s;
   return t;
-}
+  }
 
-// ---------------------------------------------------------------- the arm in 3-D
-const view = { azim: -50 * deg, elev: 25 * deg };
-const W = 440, H = 400;
-function project(p) {
+  // ---------------------------------------------------------------- the arm in 3-D
+  const view = { azim: -50 * deg, elev: 25 * deg };
+  const W = 440, H = 400;
+  function project(p) {
   const [ca, sa, ce, se] = [Math.cos(view.azim), Math.sin(view.azim), Math.cos(view.elev),
                             Math.sin(view.elev)];
   const sx = -sa * p[0] + ca * p[1];
   const sy = -ca * se * p[0] - sa * se * p[1] + ce * p[2];
   const scale = 0.8 * Math.min(W, H) / (2 * panel.reach);
   return [W / 2 + scale * sx, H * 0.62 - scale * sy];
-}
-function drawGround() {
+  }
+  function drawGround() {
   const R = panel.reach, n = 4, g = el("g", { stroke: "#ccc", "stroke-width": 0.7 });
   for (let i = -n; i <= n; i++) {
     const s = (R * i) / n;
@@ -60,8 +66,8 @@ function drawGround() {
       const [x, y] = project(p);
       text(x + 3, y - 3, name, { fill: colour });
     });
-}
-function drawArm(q, colour, faded) {
+  }
+  function drawArm(q, colour, faded) {
   const F = frames(q);
   const origins = F.map(T => project([T[3], T[7], T[11]]));
   el("polyline", { points: pts(origins), fill: "none", stroke: colour, "stroke-width": 4,
@@ -70,15 +76,15 @@ function drawArm(q, colour, faded) {
   origins.forEach(o => el("circle", { cx: o[0], cy: o[1], r: 3.5, fill: "white",
                                       stroke: "black", opacity: faded ? 0.4 : 1 }));
   return F;
-}
-function drawTool(T) {  // the approach axis z5 and x5 of the gripper, 4 cm long
+  }
+  function drawTool(T) {  // the approach axis z5 and x5 of the gripper, 4 cm long
   const o = [T[3], T[7], T[11]];
   [[2, "#1f77b4"], [0, "#d62728"]].forEach(([c, colour]) => {
     const tip = [o[0] + 0.04 * T[c], o[1] + 0.04 * T[4 + c], o[2] + 0.04 * T[8 + c]];
     el("polyline", { points: pts([project(o), project(tip)]), stroke: colour, "stroke-width": 2 });
   });
-}
-function dragToTurn(redraw) {
+  }
+  function dragToTurn(redraw) {
   let last = null;
   svg.addEventListener("pointerdown", e => { last = [e.clientX, e.clientY];
                                               svg.setPointerCapture(e.pointerId); });
@@ -90,9 +96,9 @@ function dragToTurn(redraw) {
     redraw();
   });
   svg.addEventListener("pointerup", () => { last = null; });
-}
+  }
 
-function armPanel(v) {
+  function armPanel(v) {
   const q = panel.controls.map(c => v[c.name] * deg);
   clear();
   drawGround();
@@ -102,7 +108,7 @@ function armPanel(v) {
   readout.innerHTML = `p = (<span data-value="x">${fmt(T[3], 4)}</span>, `
     + `<span data-value="y">${fmt(T[7], 4)}</span>, <span data-value="z">${fmt(T[11], 4)}</span>) m,`
     + ` pitch = <span data-value="pitch">${fmt(pitch(q) / deg, 0)}</span> deg`;
-}
+  }
 
 const PALETTE = ["#440154", "#31688e", "#35b779", "#b5de2b"];
 // lines of explanation at the foot of the drawing, on a pale band (class "explain")
@@ -199,12 +205,12 @@ function ikPanel(v) {
     + (lines.length ? `<p class="explain-text">${lines.map(l => l.replace(/[;:]$/, "")).join("; ")}</p>` : "");
 }
 
-// ---------------------------------------------------------------- plots in 2-D
-function frame2d(box, xr, yr) {  // box [x, y, w, h] in pixels; returns a mapper
+  // ---------------------------------------------------------------- plots in 2-D
+  function frame2d(box, xr, yr) {  // box [x, y, w, h] in pixels; returns a mapper
   return p => [box[0] + (box[2] * (p[0] - xr[0])) / (xr[1] - xr[0]),
                box[1] + box[3] - (box[3] * (p[1] - yr[0])) / (yr[1] - yr[0])];
-}
-function axes(box, xr, yr, label, xlabel) {
+  }
+  function axes(box, xr, yr, label, xlabel) {
   el("rect", { x: box[0], y: box[1], width: box[2], height: box[3], fill: "none", stroke: "#555" });
   const map = frame2d(box, xr, yr);
   if (yr[0] < 0 && yr[1] > 0) {
@@ -218,9 +224,9 @@ function axes(box, xr, yr, label, xlabel) {
     text(box[0] + box[2], box[1] + box[3] + 14, xlabel, { "font-size": 10, "text-anchor": "end" });
   }
   return map;
-}
+  }
 
-function blendPanel(v) {
+  function blendPanel(v) {
   const prof = blend(panel.distance, v.u, v.r);
   clear();
   const n = 200, ts = Array.from({ length: n + 1 }, (_, i) => (prof.T * i) / n);
@@ -247,10 +253,10 @@ function blendPanel(v) {
     + `<span data-value="peak">${fmt(prof.peak, 3)}</span> m/s, blends of `
     + `<span data-value="t1">${fmt(prof.t1, 3)}</span> s at `
     + `<span data-value="a">${fmt(prof.a, 3)}</span> m/s²`;
-}
+  }
 
-const LEG_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c"];
-function parallelPanel(v) {
+  const LEG_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c"];
+  function parallelPanel(v) {
   const legs = rrrIk(v.x, v.y, v.alpha * deg);
   const mode = [...v.mode].map(ch => (ch === "-" ? 1 : 0));
   clear();
@@ -300,10 +306,10 @@ function parallelPanel(v) {
   const angles = legs.map((l, i) => l.theta[mode[i]] / deg);
   readout.innerHTML = "theta = (" + angles.map((a, i) =>
     `<span data-value="theta${i}">${fmt(a, 1)}</span>`).join(", ") + ") deg";
-}
+  }
 
-// ---------------------------------------------------------------- precomputed scenes
-function scenePanel(v) {
+  // ---------------------------------------------------------------- precomputed scenes
+  function scenePanel(v) {
   const key = panel.controls.map(c => String(v[c.name])).join("|");
   const scene = panel.scenes[key];
   clear();
@@ -325,14 +331,19 @@ function scenePanel(v) {
   }
   explainText(scene.lines || [], "#333");
   readout.innerHTML = scene.readout;
+  }
+
+  const DRAW = { arm: armPanel, ik: ikPanel, blend: blendPanel, parallel: parallelPanel,
+                 scenes: scenePanel };
+  const redraw = () => DRAW[panel.kind](values());
+  root.querySelectorAll("input, select").forEach(c => c.addEventListener("input", redraw));
+  if (panel.kind === "arm" || panel.kind === "ik") dragToTurn(redraw);
+  redraw();
+  root.dataset.ready = "true";
+  return model;
 }
 
-const DRAW = { arm: armPanel, ik: ikPanel, blend: blendPanel, parallel: parallelPanel,
-               scenes: scenePanel };
-const redraw = () => DRAW[panel.kind](values());
-root.querySelectorAll("input, select").forEach(c => c.addEventListener("input", redraw));
-if (panel.kind === "arm" || panel.kind === "ik") dragToTurn(redraw);
-redraw();
-root.dataset.ready = "true";
-window.bookPanels = { wrap, frames, fk, pitch, withinLimits, ikSlots, ik, blend, platform, rrrIk,
-                      pitchArcs, mergeArcs, ikExplain, pitchesWithinLimits, formatArcs };
+// the model of the page's last panel, for the browser check to compare with lib
+document.querySelectorAll(".book-panel").forEach(root => {
+  window.bookPanels = mountPanel(root);
+});
