@@ -226,15 +226,19 @@ def explain(fig, lines, *, colour="#b00000"):
     """Write the lines of an explanation at the foot of a panel's figure, in room added
     below its axes (the figure grows; the axes keep their size). The text artist has gid
     :data:`EXPLAIN`; returns it, or None when there are no lines."""
+    width, height = fig.get_size_inches()
+    # the book's text size for this figure (lib.plotting.style), wrapped to the figure's
+    # width (a character is about 0.6 of the size wide), a line and a quarter a line
+    size = plt.rcParams["font.size"]
+    chars = max(20, int(0.98 * width * 72 / (0.6 * size)))
     lines = [
         piece
         for line in lines
-        for piece in textwrap.wrap(line, 88, subsequent_indent="  ", break_long_words=False)
+        for piece in textwrap.wrap(line, chars, subsequent_indent="  ", break_long_words=False)
     ]
     if not lines:
         return None
-    width, height = fig.get_size_inches()
-    extra = 0.13 * len(lines) + 0.08
+    extra = 1.25 * size / 72 * len(lines) + 0.08
     fig.set_size_inches(width, height + extra)
     grown = height + extra
     for ax in fig.axes:
@@ -243,7 +247,7 @@ def explain(fig, lines, *, colour="#b00000"):
             [box.x0, (box.y0 * height + extra) / grown, box.width, box.height * height / grown]
         )
     return fig.text(
-        0.01, 0.04 / grown, "\n".join(lines), fontsize=7, color=colour, va="bottom", gid=EXPLAIN
+        0.01, 0.04 / grown, "\n".join(lines), size=size, color=colour, va="bottom", gid=EXPLAIN
     )
 
 
@@ -525,12 +529,11 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
                 ax.plot(*joints[i], "o", color="#b00000", ms=5)
             missing = ", ".join(parallel.LEGS[i] for i in np.flatnonzero(~reach))
             ax.set(aspect="equal", title=f"out of reach of leg(s) {missing}")
-            ax.title.set_fontsize(8)
             explain(fig, parallel_lines(robot, pose))
         else:
             plotting.draw_parallel(ax, robot, pose, mode)
             angles = np.degrees(robot.ik(pose, mode=mode).theta)
-            ax.set_title("theta = (" + ", ".join(f"{a:.1f}" for a in angles) + ") deg", fontsize=10)
+            ax.set_title("theta = (" + ", ".join(f"{a:.1f}" for a in angles) + ") deg")
         return fig
 
     margin = robot.L

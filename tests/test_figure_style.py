@@ -22,7 +22,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.legend import Legend  # noqa: E402
 from matplotlib.text import Text  # noqa: E402
 
-from lib import bug, lynxmotion, parallel, plotting, trajectory  # noqa: E402
+from lib import bug, lynxmotion, parallel, plotting, trajectory, widgets  # noqa: E402
 from lib.plotting import style  # noqa: E402
 
 LEGEND_SHARE = 0.02  # of an axis's plotted points, at most, under its legend
@@ -472,6 +472,19 @@ def bug_animation(seed):
     return _animation(anim, 2 * seed)
 
 
+def ik_panel(seed):
+    """The IK panel's live figure in one of its three states: reached, every solution
+    outside the limits, out of reach (its explanation at the foot)."""
+    reason = ("reached", "limits", "reach")[seed % 3]
+    rng = np.random.default_rng(seed)
+    for _ in range(10_000):
+        p = rng.uniform([-0.3, -0.3, -0.1], [0.3, 0.3, 0.4])
+        pitch = rng.uniform(-90, 90)
+        if lynxmotion.ik_explain(p, np.radians(pitch)).reason == reason:
+            return widgets.ik_figure(p, pitch)
+    raise AssertionError(f"no IK state with reason {reason} found")
+
+
 # case -> (builder, animated, the public functions it draws with)
 CASES = {
     "arm_figure": (arm, False, {"arm_figure", "setup_arm_axes", "draw_arm", "draw_frame"}),
@@ -497,6 +510,7 @@ CASES = {
     "animate_workspace_sweep": (workspace_animation, True, {"animate_workspace_sweep"}),
     "animate_parallel": (parallel_animation, True, {"animate_parallel"}),
     "animate_bug": (bug_animation, True, {"animate_bug", "update_scan"}),
+    "the IK panel (widgets.ik_figure)": (ik_panel, False, set()),
 }
 NOT_DRAWING = {"Animation", "animation_html"}  # the player: it shows what the others draw
 
