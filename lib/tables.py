@@ -11,7 +11,10 @@ ALIGN = {"l": ":--", "r": "--:", "c": ":-:"}
 
 
 def _cell(value):
-    return str(value).replace("|", r"\|").replace("\n", " ")
+    # a cell is Markdown (math in $...$ and code in backticks stay as written); only what
+    # would end the cell or the row is replaced
+    text = str(value).replace("\r\n", " ").replace("\r", " ").replace("\n", " ")
+    return text.replace("|", r"\|")
 
 
 def table(header, rows, align=None):
@@ -23,7 +26,9 @@ def table(header, rows, align=None):
         The column headings, units in brackets (``"length [m]"``).
     rows : iterable of sequences
         One sequence per row, as long as ``header``; a cell shows as ``str(cell)``, so
-        numbers come formatted (``f"{x:.3f}"``). A ``|`` in a cell is escaped.
+        numbers come formatted (``f"{x:.3f}"``). A cell is Markdown: ``$...$`` is math,
+        backticks are code, and ``*`` or ``_`` outside them emphasise as anywhere in the
+        prose; a ``|`` is escaped and a line break becomes a space.
     align : str, optional
         One of ``l``, ``r``, ``c`` per column; by default the first column left, the others
         right (numbers).
@@ -36,8 +41,8 @@ def table(header, rows, align=None):
     Raises
     ------
     ValueError
-        When a row or ``align`` is not as long as ``header``, or ``align`` holds another
-        letter.
+        When ``header`` is empty, a row or ``align`` is not as long as ``header``, or
+        ``align`` holds another letter.
 
     Examples
     --------
@@ -49,6 +54,8 @@ def table(header, rows, align=None):
     from IPython.display import Markdown
 
     header = [_cell(h) for h in header]
+    if not header:
+        raise ValueError("header must name at least one column")
     align = align if align is not None else "l" + "r" * (len(header) - 1)
     if len(align) != len(header) or set(align) - set(ALIGN):
         raise ValueError(

@@ -29,3 +29,17 @@ def test_bad_alignment_names_align(align):
 def test_a_short_row_names_its_index():
     with pytest.raises(ValueError, match=r"^rows\[1\]"):
         tables.table(["a", "b"], [[1, 2], [3]])
+
+
+def test_no_header_names_header():
+    with pytest.raises(ValueError, match="^header"):
+        tables.table([], [])
+
+
+@pytest.mark.parametrize("brk", ["\n", "\r", "\r\n"])
+def test_a_line_break_in_a_cell_keeps_the_row_whole(brk):
+    text = tables.table(["a", "b"], [[f"one{brk}two", "x|y"]]).data
+    lines = text.split("\n")
+    assert len(lines) == 3
+    assert "\r" not in text
+    assert lines[2] == r"| one two | x\|y |"
