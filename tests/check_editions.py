@@ -47,7 +47,7 @@ def answer_and_check(label):
     """What the student edition's page shows of an exercise's answer and check cells."""
     return {
         "answer cell": f"# Your answer to {label}: replace each ...",
-        "check cell": f"# Check your answer to {label}: run this cell",
+        "check cell": f"# Check your answer to {label}:",
         "check's verdict": f"Exercise {label}: not answered yet.",
     }
 

@@ -450,3 +450,20 @@ def test_bad_specs_are_refused_naming_the_exercise(tmp_path):
     )
     with pytest.raises(ValueError, match="ex-a: the answer sets no name"):
         grading.load_specs(path)
+
+
+@pytest.mark.parametrize("label", sorted(SPECS))
+def test_the_student_cells_fit_the_column_and_carry_the_tests_unchanged(label):
+    import ast
+
+    spec = SPECS[label]
+    _, answer, check_cell = grading.student_cells(label, spec)
+    for cell in (answer, check_cell):
+        widths = [len(line) for line in cell.source.splitlines()]
+        assert max(widths) <= grading.WIDTH, (cell.metadata, max(widths))
+    call = ast.parse(check_cell.source).body[-1].value
+    given = {k.arg: ast.literal_eval(k.value) for k in call.keywords}
+    assert [list(t) for t in given["tests"]] == [list(t) for t in spec["tests"]]
+    assert given["answers"] == list(spec["names"])
+    names = grading.NAME.findall(answer.source)
+    assert names == list(spec["names"])

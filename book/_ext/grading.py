@@ -27,6 +27,7 @@ import re
 import secrets
 import sys
 import tempfile
+import textwrap
 import time
 from concurrent.futures import ProcessPoolExecutor
 from contextlib import nullcontext
@@ -84,22 +85,87 @@ def load_specs(path=SPECS):
     return specs
 
 
+WIDTH = 74  # the chapters' code column (book/chapters/ruff.toml)
+
+
+def _literal(text, indent):
+    """``text`` as a Python string literal starting at column ``indent``: one ``repr`` where
+    it fits the column, else adjacent literals in parentheses, one per line, split after a
+    space where one falls in the line (the concatenation is ``text`` again)."""
+    if indent + len(repr(text)) + 1 <= WIDTH:
+        return repr(text)
+    room = WIDTH - indent - 4  # the pieces stand one column in, with quotes and a comma
+    pieces, rest = [], text
+    while rest:
+        cut = len(rest)
+        while len(repr(rest[:cut])) > room:
+            cut -= 1
+        if cut < len(rest):
+            space = rest.rfind(" ", 0, cut)
+            cut = space + 1 if space > 0 else max(cut, 1)
+        pieces.append(rest[:cut])
+        rest = rest[cut:]
+    pad = " " * (indent + 1)
+    return "(" + "\n".join((pad if k else "") + repr(p) for k, p in enumerate(pieces)) + ")"
+
+
+def _names_literal(names):
+    """The list of answer names, on one line of the check call where it fits, else one name
+    per line."""
+    one = repr(list(names))
+    if 4 + len("answers=") + len(one) + 1 <= WIDTH:
+        return one
+    return "[\n" + "".join(f"        {n!r},\n" for n in names) + "    ]"
+
+
 def _tests_literal(tests, indent):
     pad = " " * indent
     rows = [
-        f"{pad}({what!r},\n{pad} {expression!r},\n{pad} {hint!r}),"
+        f"{pad}({_literal(what, indent + 1)},\n{pad} {_literal(expression, indent + 1)},"
+        f"\n{pad} {_literal(hint, indent + 1)}),"
         for what, expression, hint in tests
     ]
     return "[\n" + "\n".join(rows) + "\n" + " " * (indent - 4) + "]"
 
 
+def _fit_comments(source):
+    """An answer template within the column: a trailing comment too long for its line goes
+    on the lines above it, and every comment is wrapped to the column."""
+    out = []
+    for line in source.splitlines():
+        if len(line) <= WIDTH:
+            out.append(line)
+            continue
+        code, sep, comment = line.partition("#")
+        indent = " " * (len(code) - len(code.lstrip()))
+        if sep and code.strip():
+            out += textwrap.wrap(
+                comment.strip(),
+                WIDTH,
+                initial_indent=indent + "# ",
+                subsequent_indent=indent + "# ",
+            )
+            out.append(code.rstrip())
+        elif sep:
+            out += textwrap.wrap(
+                comment.strip(),
+                WIDTH,
+                initial_indent=indent + "# ",
+                subsequent_indent=indent + "# ",
+            )
+        else:
+            out.append(line)
+    return "\n".join(out)
+
+
 def check_source(label, spec):
     """The source of the check cell of exercise ``label``: its visible tests, run."""
     return (
-        f"# Check your answer to {label}: run this cell after the answer cell above.\n"
+        f"# Check your answer to {label}:\n# run this cell after the answer cell above.\n"
         "from lib import exercises\n\n"
-        f"exercises.check({label!r}, globals(), answers={spec['names']!r}, tests="
-        f"{_tests_literal(spec['tests'], 4)})"
+        f"exercises.check(\n    {label!r},\n    globals(),\n"
+        f"    answers={_names_literal(spec['names'])},\n"
+        f"    tests={_tests_literal(spec['tests'], 8)},\n)"
     )
 
 
@@ -117,8 +183,8 @@ def student_cells(label, spec):
         "exercise runs these tests and some more."
     )
     answer = nbformat.v4.new_code_cell(
-        f"# Your answer to {label}: replace each ... (numpy and lib are imported above)\n"
-        + spec["answer"].rstrip("\n")
+        f"# Your answer to {label}: replace each ...\n"
+        "# (numpy and lib are imported above)\n" + _fit_comments(spec["answer"].rstrip("\n"))
     )
     answer.metadata[MARK] = {"label": label, "role": "answer"}
     check = nbformat.v4.new_code_cell(check_source(label, spec))
