@@ -140,7 +140,8 @@ def test_execute_runs_the_uncached_notebooks_once_and_stops_at_a_failing_one(tmp
     bad = _notebook(tmp_path / "bad.ipynb", "1 / 0  # the failing cell")
     lines = []
     failed = execution_cache.execute(cache, config, [*good, bad], jobs=2, log=lines.append)
-    assert list(failed) == [str(bad)] and "1 / 0  # the failing cell" in failed[str(bad)]
+    assert list(failed) == [str(bad)]
+    assert "1 / 0  # the failing cell" in failed[str(bad)]
     assert sum("Executed notebook in" in line for line in lines) == 2
     assert execution_cache.cached(cache, [*good, bad]) == {
         str(good[0]): True,
@@ -152,3 +153,22 @@ def test_execute_runs_the_uncached_notebooks_once_and_stops_at_a_failing_one(tmp
     lines.clear()
     assert execution_cache.execute(cache, config, good, log=lines.append) == {}
     assert lines == []  # nothing ran again
+
+
+def test_a_failure_is_told_as_it_happens_and_a_dead_kernel_is_named(tmp_path):
+    """A notebook that fails is told when it fails, not after a longer one ends; one whose
+    kernel dies is a failure named by its notebook, not an exception that names nothing."""
+    config = tmp_path / "_config.yml"
+    config.write_text("execute:\n  timeout: 60\n  allow_errors: false\n")
+    cache = tmp_path / "cache"
+    # the largest file runs first: the slow one, padded
+    slow = _notebook(tmp_path / "slow.ipynb", "import time\ntime.sleep(6)" + " " * 4000)
+    dies = _notebook(tmp_path / "dies.ipynb", "import os\nos._exit(1)")
+    lines = []
+    failed = execution_cache.execute(cache, config, [slow, dies], jobs=2, log=lines.append)
+    assert list(failed) == [str(dies)]
+    assert "DeadKernelError" in failed[str(dies)] or "died" in failed[str(dies)].lower()
+    told = [k for k, line in enumerate(lines) if "dies.ipynb: executing notebook failed" in line]
+    done = [k for k, line in enumerate(lines) if "slow.ipynb: Executed notebook" in line]
+    assert told == [0]
+    assert done == [1]

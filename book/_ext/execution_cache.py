@@ -27,7 +27,7 @@ import json
 import os
 import shutil
 import sys
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -104,13 +104,16 @@ def _execute_one(path, timeout, allow_errors):
     zmq_wakeup.install()
     path = Path(path).resolve()
     notebook = nbformat.read(str(path), as_version=4)
-    result = single_nb_execution(
-        notebook,
-        cwd=str(path.parent),
-        allow_errors=allow_errors,
-        timeout=timeout,
-        meta_override=True,
-    )
+    try:
+        result = single_nb_execution(
+            notebook,
+            cwd=str(path.parent),
+            allow_errors=allow_errors,
+            timeout=timeout,
+            meta_override=True,
+        )
+    except Exception as error:  # a kernel that died or never started: named, not raised
+        return notebook, 0.0, f"{type(error).__name__}: {error}"
     return notebook, result.time, result.exc_string if result.err is not None else None
 
 
@@ -142,12 +145,19 @@ def execute(cache, config, notebooks, jobs=None, log=print):
     )
     db = get_cache(str(cache))
     with ProcessPoolExecutor(jobs) as pool:
-        runs = [pool.submit(_execute_one, str(path), timeout, allow_errors) for path in todo]
-        for path, run in zip(todo, runs, strict=True):
+        runs = {pool.submit(_execute_one, str(path), timeout, allow_errors): path for path in todo}
+        # each as it finishes: a failure is told at once, and the notebooks not yet started
+        # are not run (the build stops on it anyway)
+        for run in as_completed(runs):
+            path = runs[run]
+            if run.cancelled():
+                continue
             notebook, seconds, error = run.result()
             if error is not None:
                 failed[str(path)] = error
                 log(f"{path}: executing notebook failed\n{error}")
+                for other in runs:
+                    other.cancel()
                 continue
             # what myst-nb does with a notebook it executed, so that the build matches it
             record = db.add_nb_to_project(str(Path(path).resolve()))
@@ -176,6 +186,10 @@ def main(argv):
         }[state]
         print(f"execution cache {cache}: {state} ({reason})")
         return
+    # report and execute trust the cache only under the current key, whoever calls them
+    state = prepare(cache, key())
+    if state != "kept":
+        print(f"execution cache {cache}: {state} (lib or the lock changed, or there was none)")
     if command == "execute":
         if len(argv) < 3:
             sys.exit(__doc__)
