@@ -20,7 +20,9 @@ move, and a report go to ``book/_build/screenshots/``.
 Every page is also read at 1280x900 and on a phone (390x844, touch, a mobile viewport; its own
 context, as cut off): axe-core (pinned, see tests/fetch_axe.py) fails it on a critical or
 serious violation, a code block, output, table, image, figure, panel or player wider than its
-column fails it at either size, and so does a phone page that scrolls sideways; on the phone
+column fails it at either size (on the phone a table of many columns may scroll in the
+theme's own table box, as a display equation may in its own), and so does a phone page that
+scrolls sideways; on the phone
 each panel's slider and each player's next-frame button is tapped and must change the picture.
 Before the book, these reading checks run on small pages made to fail them (see "the checks
 checked" below); a check that passes one of them stops the run.
@@ -214,19 +216,27 @@ def axe_problems(violations, size):
 # A display equation may scroll sideways in its own box (the book's CSS gives it one): a
 # matrix cannot be narrower than its columns. It counts only when it reaches past the column;
 # the report says how many scroll.
-BLOCKS = "div.highlight pre, .cell_output, table, img, figure, .book-panel, div.animation"
+BLOCKS = (
+    "div.highlight pre, .cell_output, table, img, figure, .book-panel, div.animation, .book-player"
+)
 EQUATIONS = "mjx-container[display=true]"
 OVERFLOW = """([blocks, equations]) => {
   const article = document.querySelector('article') || document.body;
   const right = article.getBoundingClientRect().right;
   const out = [];
-  let scrolling = 0;
+  let scrolling = 0, tables = 0;
   for (const el of article.querySelectorAll(blocks + ', ' + equations)) {
     if (!el.getClientRects().length || !el.offsetWidth) continue;  // hidden
     const r = el.getBoundingClientRect();
     let inner = el.scrollWidth - el.clientWidth;
     const past = r.right - right;
     if (el.matches(equations) && inner > 1) { scrolling += 1; inner = 0; }
+    // a table in the theme's scrolling box that itself fits the column scrolls there
+    const box = el.matches('table') && el.parentElement.closest('.pst-scrollable-table-container');
+    if (box && (inner > 1 || past > 1) && box.getBoundingClientRect().right - right <= 1) {
+      tables += 1;
+      continue;
+    }
     if (inner > 1 || past > 1) {
       const cls = (el.className && el.className.baseVal === undefined) ? el.className : '';
       const where = el.closest('section[id]');
@@ -237,7 +247,8 @@ OVERFLOW = """([blocks, equations]) => {
   const doc = document.scrollingElement;
   // a phone zooms out to show a page wider than itself, and innerWidth then grows with the
   // page: the layout viewport's width (documentElement.clientWidth) is the screen's
-  return {blocks: out, scrolling_equations: scrolling, scroll_width: doc.scrollWidth,
+  return {blocks: out, scrolling_equations: scrolling, scrolling_tables: tables,
+          scroll_width: doc.scrollWidth,
           inner_width: Math.min(window.innerWidth, document.documentElement.clientWidth)};
 }"""
 
@@ -256,6 +267,10 @@ def overflow_counts(found):
 
 def overflow_problems(found, size, sideways=False):
     problems = []
+    # on a phone a table of many columns may scroll in its own box, as a display equation
+    # may; at the laptop's width every table fits its column
+    if not sideways and found.get("scrolling_tables"):
+        problems.append(f"{found['scrolling_tables']} tables scroll in their box at {size}")
     if sideways and found["scroll_width"] > found["inner_width"]:
         problems.append(
             f"scrolls sideways at {size}: {found['scroll_width']} px wide in a"
@@ -305,6 +320,7 @@ def check_phone(browser, path, axe, shots, name):
             "overflow": {
                 "blocks": [],
                 "scrolling_equations": 0,
+                "scrolling_tables": 0,
                 "scroll_width": 0,
                 "inner_width": 0,
             },
@@ -909,7 +925,8 @@ def reading_lines(report):
             f"       {size}: axe {by_impact or 'clean'};"
             f" {len(found['blocks'])} blocks wider than the column"
             f" {overflow_counts(found) or ''}; {found['scrolling_equations']} equations"
-            f" scrolling in their own box; page {found['scroll_width']} px wide"
+            f" and {found['scrolling_tables']} tables scrolling in their own box;"
+            f" page {found['scroll_width']} px wide"
         )
     lines.append(f"       touch: {report['touched']} sliders and players tapped")
     return lines
