@@ -131,7 +131,8 @@ class Ring:
         inside = np.sort(arcs[(arcs > lo + 1e-12) & (arcs < hi - 1e-12)])
         if ds < 0:
             inside = inside[::-1]
-        pts = np.vstack([self.point(inside).reshape(-1, 2), self.point(s + ds)[None]])
+        # the arc lengths are computed here from the checked s and ds: no check per point
+        pts = np.vstack([self._at(inside).reshape(-1, 2), self._at(s + ds)[None]])
         return pts, float(np.mod(s + ds, self.length))
 
     def tangent(self, s, h):
@@ -176,8 +177,10 @@ class Geometry:
         self.components = [orient(p, 1.0) for p in parts]
         self.rings = []
         for i, comp in enumerate(self.components):
-            self.rings.append(Ring(comp.exterior.coords, i))
-            self.rings.extend(Ring(hole.coords, i) for hole in comp.interiors)
+            # float arrays, not shapely's coordinate sequences, which the check walks point
+            # by point
+            self.rings.append(Ring(np.asarray(comp.exterior.coords), i))
+            self.rings.extend(Ring(np.asarray(hole.coords), i) for hole in comp.interiors)
         self.floor = safety - clearance_tolerance(safety) - 1e-12
         sizes = [len(r.seg) for r in self.rings]
         if self.rings:
@@ -186,7 +189,15 @@ class Geometry:
             )
         else:
             self.ring_edges = np.zeros((0, 2, 2))
+        # what the hot queries use, computed once: each edge's start and its offset to the end
+        self._edge_a = self.ring_edges[:, 0]
+        self._edge_e = self.ring_edges[:, 1] - self._edge_a
         self.edge_ring = np.repeat(np.arange(len(self.rings)), sizes).astype(int)
+        #: the edges of each ring, a slice of ``ring_edges`` (a ring's edges are consecutive)
+        bounds = np.r_[0, np.cumsum(sizes)].astype(int)
+        self.ring_slices = [
+            slice(int(lo), int(hi)) for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)
+        ]
         self.edge_pos = np.concatenate([np.arange(k) for k in sizes]) if sizes else np.zeros(0, int)
         pts, before, after, ring_of, pos = [], [], [], [], []
         for i, ring in enumerate(self.rings):
@@ -205,6 +216,9 @@ class Geometry:
         self.after = np.vstack(after) if pts else empty
         self.vertex_ring = np.concatenate(ring_of).astype(int) if pts else np.zeros(0, int)
         self.vertex_pos = np.concatenate(pos).astype(int) if pts else np.zeros(0, int)
+        # the offsets to each convex vertex's ring neighbours and their lengths (for endpoints)
+        self._bp, self._ap = self.before - self.vertices, self.after - self.vertices
+        self._bp_len, self._ap_len = np.hypot(*self._bp.T), np.hypot(*self._ap.T)
         self.region = shapely.MultiPolygon(self.components) if self.components else Polygon()
         shapely.prepare(self.region)
         shapely.prepare(self.union)
@@ -241,8 +255,7 @@ class Geometry:
         if not self.components:
             return length
         u = v / dist
-        a = self.ring_edges[:, 0]
-        e = self.ring_edges[:, 1] - a
+        a, e = self._edge_a, self._edge_e
         w = a - x
         den = u[0] * e[:, 1] - u[1] * e[:, 0]
         ok = np.abs(den) > 1e-15
@@ -250,6 +263,10 @@ class Geometry:
         t = (w[:, 0] * e[:, 1] - w[:, 1] * e[:, 0]) / safe
         s = (w[:, 0] * u[1] - w[:, 1] * u[0]) / safe
         hit = ok & (s >= -1e-12) & (s <= 1 + 1e-12) & (t > 1e-12) & (t < length - 1e-12)
+        if not hit.any():  # one piece, the whole segment
+            mid = 0.5 * (0.0 + length)
+            inside = shapely.contains_xy(self.core, x[0] + u[0] * mid, x[1] + u[1] * mid)
+            return 0.0 if inside else length
         cuts = np.unique(np.r_[0.0, t[hit], length])
         mids = 0.5 * (cuts[:-1] + cuts[1:])
         inside = shapely.contains_xy(self.core, x[0] + u[0] * mids, x[1] + u[1] * mids)
@@ -327,16 +344,16 @@ class Geometry:
             sensor_range = check_range(sensor_range)
         d = self.vertices - x
         dist = np.hypot(d[:, 0], d[:, 1])
-        bp, ap = self.before - self.vertices, self.after - self.vertices
+        bp, ap = self._bp, self._ap
         safe = np.maximum(dist, 1e-300)
-        sin_b = (d[:, 0] * bp[:, 1] - d[:, 1] * bp[:, 0]) / (safe * np.hypot(*bp.T))
-        sin_a = (d[:, 0] * ap[:, 1] - d[:, 1] * ap[:, 0]) / (safe * np.hypot(*ap.T))
+        sin_b = (d[:, 0] * bp[:, 1] - d[:, 1] * bp[:, 0]) / (safe * self._bp_len)
+        sin_a = (d[:, 0] * ap[:, 1] - d[:, 1] * ap[:, 0]) / (safe * self._ap_len)
         split = ((sin_b < -1e-10) & (sin_a > 1e-10)) | ((sin_b > 1e-10) & (sin_a < -1e-10))
         # a ray grazing a straight edge meets its near end first: the range function jumps
         # there, so the far end of a grazed edge is no endpoint (unless x stands on the near
         # end, where the far end is the next boundary point the robot slides to)
-        far_b = self._far_end(d, dist, bp, sin_b)
-        far_a = self._far_end(d, dist, ap, sin_a)
+        far_b = self._far_end(d, dist, bp, sin_b, self._bp_len)
+        far_a = self._far_end(d, dist, ap, sin_a, self._ap_len)
         tangent = ~split & ~far_b & ~far_a & (dist > EPS) & (dist <= sensor_range)
         pts, rings = [self.vertices[tangent]], [self.vertex_ring[tangent]]
         if np.isfinite(sensor_range) and sensor_range > 0 and len(self.ring_edges):
@@ -346,12 +363,12 @@ class Geometry:
         return np.vstack(pts), np.concatenate(rings).astype(int)
 
     @staticmethod
-    def _far_end(d, dist, nb, sin_nb):
+    def _far_end(d, dist, nb, sin_nb, nb_len):
         """For vertices seen along ``d`` (from x, lengths ``dist``) with a ring neighbour at
-        offset ``nb``: is the neighbour on the line of sight, between x and the vertex, and
-        not where x stands?"""
+        offset ``nb`` (of length ``nb_len``): is the neighbour on the line of sight, between x
+        and the vertex, and not where x stands?"""
         along = -(d[:, 0] * nb[:, 0] + d[:, 1] * nb[:, 1])  # > 0: the neighbour is nearer x
-        gap = dist - np.hypot(nb[:, 0], nb[:, 1])  # distance from x to the neighbour
+        gap = dist - nb_len  # distance from x to the neighbour
         return (np.abs(sin_nb) <= 1e-10) & (along > 0) & (gap > EPS)
 
     def circle_crossings(self, x, radius, edges=None):
@@ -422,6 +439,12 @@ def nearest_on_polyline(path, x):
     path, x = array(path, "path"), point(x, "x")
     if path.ndim != 2 or path.shape[1] != 2 or len(path) < 2:
         raise ValueError(f"path must have shape (n, 2) with n >= 2, got shape {path.shape}")
+    return _nearest_on_polyline(path, x)
+
+
+def _nearest_on_polyline(path, x):
+    """``nearest_on_polyline`` without its checks, for a planner's own (n >= 2, 2) float
+    polyline and point."""
     a, b = path[:-1], path[1:]
     t, dist = segment_projection(a, b, x)
     k = int(np.argmin(dist))

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from lib.bug.checks import sensor_range as check_range
-from lib.bug.geometry import EPS, nearest_on_polyline, setup
+from lib.bug.geometry import EPS, _nearest_on_polyline, setup
 from lib.bug.planners import direction_rule, goal_in_reach
 from lib.bug.result import (
     BLOCKED,
@@ -109,11 +109,10 @@ class _Robot:
         geo, goal = self.geo, self.goal
         if self.R == 0:
             return None, np.inf
-        mine = np.flatnonzero(geo.edge_ring == self.ring_index)
-        a = geo.ring_edges[mine, 0]
-        e = geo.ring_edges[mine, 1] - a
+        mine = geo.ring_slices[self.ring_index]  # the followed ring's edges
+        a, e = geo._edge_a[mine], geo._edge_e[mine]
         qa = np.sum(e * e, axis=1)
-        lo, hi = np.zeros(len(mine)), np.ones(len(mine))
+        lo, hi = np.zeros(len(a)), np.ones(len(a))
         if np.isfinite(self.R):  # the part of each edge within the range
             w = a - x
             qb = 2 * np.sum(w * e, axis=1)
@@ -134,7 +133,7 @@ class _Robot:
         if len(pts) == 0:
             return None, np.inf
         landing = self._landings(x, pts)
-        on_ring = landing[np.isin(geo.edge_ring[landing[:, 2].astype(int)], [self.ring_index])]
+        on_ring = landing[geo.edge_ring[landing[:, 2].astype(int)] == self.ring_index]
         within = np.linalg.norm(on_ring[:, :2] - x, axis=1) <= self.R
         return self._nearest_visible(x, on_ring[within, :2], level)
 
@@ -330,7 +329,7 @@ class _Robot:
         just outside a rounded corner is passed mid-step). Returns the points to walk and
         the arc walked, or ``(pts, None)`` for the whole step."""
         poly = np.vstack([x, pts])
-        q, best, arc = nearest_on_polyline(poly, self.goal)
+        q, best, arc = _nearest_on_polyline(poly, self.goal)
         end = self.dist(poly[-1])
         if best >= end - EPS or best >= self.followed[self.ring_index] - EPS or arc <= EPS:
             return pts, None
