@@ -1,6 +1,11 @@
-"""Every panel answers each of its controls: moving one changes the picture, or the picture
-says why it cannot (a text artist with gid ``widgets.EXPLAIN``). And the IK panel's
-explanation comes from lib (``lynxmotion.ik_explain``, ``pitch_arcs``)."""
+"""Every panel answers each of its controls: moving one changes the picture (what it draws),
+or the picture says why it cannot (a text artist with gid ``widgets.EXPLAIN``). And the IK panel's
+explanation comes from lib (``lynxmotion.ik_explain``, ``pitch_arcs``).
+
+The picture is compared by what it draws (each visible artist's data, colours and text), not
+by its pixels: rasterising every state cost minutes. The browser test (``browser_panels.py``,
+``make test-browser``) checks the static panels' pixels.
+"""
 
 import hashlib
 import re
@@ -8,22 +13,88 @@ import re
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from matplotlib import collections, image, lines, patches, text
 
 from lib import lynxmotion, widgets
 
-DPI = 30  # enough to tell two drawings apart
+#: the drawing's data is compared on a grid of this fraction of each axes' span: finer than a
+#: pixel of the book's figures (about 500 px wide), coarser than the rounding of float noise
+RESOLUTION = 1e-3
+
+
+def _grid(values, unit):
+    return np.round(np.asarray(values, dtype=float) / unit).astype(np.int64).tobytes()
+
+
+def _axes_unit(ax):
+    limits = [ax.get_xlim(), ax.get_ylim()] + ([ax.get_zlim()] if ax.name == "3d" else [])
+    return RESOLUTION * max(abs(hi - lo) for lo, hi in limits), limits
+
+
+def _artist_data(artist, unit):
+    """What an artist puts on the page: its kind, geometry (on the grid), colours and text."""
+    out = [type(artist).__name__]
+    if isinstance(artist, lines.Line2D):
+        xyz = artist.get_data_3d() if hasattr(artist, "get_data_3d") else artist.get_xydata()
+        out += [
+            _grid(np.ma.filled(np.asarray(xyz, float), np.nan), unit),
+            artist.get_color(),
+            artist.get_linestyle(),
+            artist.get_linewidth(),
+            artist.get_marker(),
+        ]
+    elif isinstance(artist, text.Text):
+        where = artist.get_position_3d() if hasattr(artist, "get_position_3d") else None
+        out += [
+            artist.get_text(),
+            _grid(artist.get_position() if where is None else where, unit),
+            artist.get_color(),
+            artist.get_fontsize(),
+        ]
+    elif isinstance(artist, patches.Patch):
+        xy = artist.get_patch_transform().transform(artist.get_path().vertices)
+        out += [_grid(xy, unit), artist.get_facecolor(), artist.get_edgecolor()]
+    elif isinstance(artist, collections.Collection):
+        for name in ("_offsets3d", "_segments3d", "_vec"):  # a 3-D collection's own data
+            if getattr(artist, name, None) is not None:
+                out.append(_grid(np.ma.filled(np.asarray(getattr(artist, name), float)), unit))
+        out += [_grid(np.ma.filled(artist.get_offsets()), unit)]
+        out += [_grid(path.vertices, unit) for path in artist.get_paths()]
+        out += [_grid(artist.get_facecolor(), 1e-3), _grid(artist.get_edgecolor(), 1e-3)]
+    elif isinstance(artist, image.AxesImage):
+        out.append(np.ma.filled(artist.get_array()).tobytes())
+    return repr(out)
 
 
 def _picture(fig):
-    fig.set_dpi(DPI)
-    fig.canvas.draw()
-    digest = hashlib.sha1(np.asarray(fig.canvas.buffer_rgba()).tobytes()).hexdigest()
+    """A digest of everything the figure draws (the visible artists' data on the grid of
+    ``RESOLUTION``, the axes' limits and views), without rasterising it, and whether it
+    carries an explanation (a visible text with gid ``widgets.EXPLAIN``)."""
+    digest = hashlib.sha1()
+    for ax in fig.axes:
+        unit, limits = _axes_unit(ax)
+        digest.update(_grid(limits, unit))
+        if ax.name == "3d":
+            digest.update(repr((ax.elev, ax.azim, ax.roll)).encode())
+        for artist in _visible(ax):
+            digest.update(_artist_data(artist, unit).encode())
+    for artist in fig.texts + fig.lines + fig.patches:
+        if artist.get_visible():
+            digest.update(_artist_data(artist, RESOLUTION).encode())
     explained = any(
         t.get_gid() == widgets.EXPLAIN and t.get_visible() and t.get_text().strip()
         for t in fig.texts
     )
     plt.close(fig)
-    return digest, explained
+    return digest.hexdigest(), explained
+
+
+def _visible(artist):
+    """The visible artists below ``artist``, leaving out what an invisible one holds."""
+    for child in artist.get_children():
+        if child.get_visible():
+            yield child
+            yield from _visible(child)
 
 
 def _values(control):
@@ -66,17 +137,10 @@ PANELS = {
     "ik": lambda: widgets.ik_panel(target=(0.1, 0.0, 0.35), pitch_deg=10),
     "blend": lambda: widgets.blend_panel(),
     "parallel": lambda: widgets.parallel_panel(),
-    "bug": lambda: widgets.bug_panel(),
+    "bug": None,  # the session's bug_panel (conftest), its runs shared
 }
 #: random states per panel besides the first (the bug panel runs a planner per drawing)
 RANDOM_STATES = {"arm": 2, "ik": 3, "blend": 3, "parallel": 3, "bug": 0}
-
-
-@pytest.fixture(scope="module")
-def bug_panel():
-    panel = widgets.bug_panel()
-    plt.close("all")
-    return panel
 
 
 @pytest.mark.parametrize("name", sorted(PANELS))

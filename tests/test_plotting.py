@@ -112,7 +112,7 @@ def test_draw_path_colours_each_segment_by_its_mode_and_marks_switches():
     plt.close(fig)
 
 
-def test_bug_animation_and_panel():
+def test_bug_animation_and_panel(bug_runs):  # the panel's runs shared (conftest)
     world = bug.report_world()
     result = bug.tangent_bug(world.obstacles, world.start, world.goal, sensor_range=1.0)
     html = plotting.animation_html(

@@ -71,8 +71,8 @@ def test_scene_panel_stores_a_shared_layer_once_and_refuses_sliders():
         widgets.scene_panel([widgets.Control("x", "x", 0, 0, 1)], scene, "t", (0, 1, 0, 1))
 
 
-def test_bug_panel_holds_a_run_for_every_static_state():
-    panel = widgets.bug_panel()
+def test_bug_panel_holds_a_run_for_every_static_state(bug_panel):
+    panel = bug_panel
     data = _data(panel.static_html)["panel"]
     n_states = len(data["controls"][0]["options"]) * 3 * len(widgets.RANGES) * 3
     assert len(data["scenes"]) == n_states
