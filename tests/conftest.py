@@ -76,3 +76,32 @@ def bug_panel(bug_runs):
     panel = widgets.bug_panel()
     plt.close("all")
     return panel
+
+
+# --- the order of the files -------------------------------------------------------------------
+# ``--dist loadfile`` hands each file to a worker whole, in collection order, as workers come
+# free: a long file handed out last runs alone at the end. The longest files go first (their
+# durations on a 2-core machine, longest first); the rest keep their order.
+FIRST = [
+    "book/chapters/05_tangent_bug.ipynb",
+    "tests/test_panels_explain.py",
+    "tests/test_grading.py",  # mostly waiting: a graded cell's time limit
+    "tests/test_bug_convex.py",
+    "tests/test_bug.py",
+    "book/chapters/02_inverse_kinematics.ipynb",
+    "tests/test_bug_families.py",
+    "tests/test_project_kit.py",
+    "tests/test_parallel.py",
+]
+
+
+def pytest_collection_modifyitems(config, items):
+    root = Path(config.rootpath)
+    rank = {name: k for k, name in enumerate(FIRST)}
+
+    def key(item):
+        path = Path(item.path).resolve()
+        name = path.relative_to(root).as_posix() if path.is_relative_to(root) else str(path)
+        return rank.get(name, len(FIRST))
+
+    items.sort(key=key)  # stable: a file's own tests keep their order
