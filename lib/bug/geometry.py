@@ -152,7 +152,9 @@ class Geometry:
     union : shapely geometry of the real obstacles
     region : shapely (Multi)Polygon of the grown obstacles, prepared
     rings : list of Ring
-    ring_edges : ndarray (E, 2, 2), with ``edge_ring`` (E,) the ring of each edge
+    ring_edges : ndarray (E, 2, 2), with ``edge_ring`` (E,) the ring of each edge,
+        ``edge_start`` and ``edge_offset`` (E, 2) each edge's start and its offset to its end,
+        and ``ring_slices`` the slice of the edges of each ring (they are consecutive)
     vertices : ndarray (V, 2), the convex vertices of the rings (they bulge into free space),
         with ``before``, ``after`` (V, 2) their ring neighbours, ``vertex_ring`` (V,) and
         ``vertex_pos`` (V,) their ring and their place in it
@@ -190,10 +192,9 @@ class Geometry:
         else:
             self.ring_edges = np.zeros((0, 2, 2))
         # what the hot queries use, computed once: each edge's start and its offset to the end
-        self._edge_a = self.ring_edges[:, 0]
-        self._edge_e = self.ring_edges[:, 1] - self._edge_a
+        self.edge_start = self.ring_edges[:, 0]
+        self.edge_offset = self.ring_edges[:, 1] - self.edge_start
         self.edge_ring = np.repeat(np.arange(len(self.rings)), sizes).astype(int)
-        #: the edges of each ring, a slice of ``ring_edges`` (a ring's edges are consecutive)
         bounds = np.r_[0, np.cumsum(sizes)].astype(int)
         self.ring_slices = [
             slice(int(lo), int(hi)) for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)
@@ -255,7 +256,7 @@ class Geometry:
         if not self.components:
             return length
         u = v / dist
-        a, e = self._edge_a, self._edge_e
+        a, e = self.edge_start, self.edge_offset
         w = a - x
         den = u[0] * e[:, 1] - u[1] * e[:, 0]
         ok = np.abs(den) > 1e-15
@@ -436,15 +437,10 @@ def nearest_on_polyline(path, x):
     >>> q.tolist(), float(d), float(arc)
     ([1.0, 0.5], 1.0, 1.5)
     """
-    path, x = array(path, "path"), point(x, "x")
+    # the quick checks: a planner calls this on its own float arrays every boundary step
+    path, x = fast_array(path, "path"), fast_point(x, "x")
     if path.ndim != 2 or path.shape[1] != 2 or len(path) < 2:
         raise ValueError(f"path must have shape (n, 2) with n >= 2, got shape {path.shape}")
-    return _nearest_on_polyline(path, x)
-
-
-def _nearest_on_polyline(path, x):
-    """``nearest_on_polyline`` without its checks, for a planner's own (n >= 2, 2) float
-    polyline and point."""
     a, b = path[:-1], path[1:]
     t, dist = segment_projection(a, b, x)
     k = int(np.argmin(dist))

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from lib.bug.checks import sensor_range as check_range
-from lib.bug.geometry import EPS, _nearest_on_polyline, setup
+from lib.bug.geometry import EPS, nearest_on_polyline, setup
 from lib.bug.planners import direction_rule, goal_in_reach
 from lib.bug.result import (
     BLOCKED,
@@ -110,7 +110,7 @@ class _Robot:
         if self.R == 0:
             return None, np.inf
         mine = geo.ring_slices[self.ring_index]  # the followed ring's edges
-        a, e = geo._edge_a[mine], geo._edge_e[mine]
+        a, e = geo.edge_start[mine], geo.edge_offset[mine]
         qa = np.sum(e * e, axis=1)
         lo, hi = np.zeros(len(a)), np.ones(len(a))
         if np.isfinite(self.R):  # the part of each edge within the range
@@ -329,7 +329,7 @@ class _Robot:
         just outside a rounded corner is passed mid-step). Returns the points to walk and
         the arc walked, or ``(pts, None)`` for the whole step."""
         poly = np.vstack([x, pts])
-        q, best, arc = _nearest_on_polyline(poly, self.goal)
+        q, best, arc = nearest_on_polyline(poly, self.goal)
         end = self.dist(poly[-1])
         if best >= end - EPS or best >= self.followed[self.ring_index] - EPS or arc <= EPS:
             return pts, None
