@@ -105,3 +105,12 @@ def pytest_collection_modifyitems(config, items):
         return rank.get(name, len(FIRST))
 
     items.sort(key=key)  # stable: a file's own tests keep their order
+
+
+@pytest.fixture(autouse=True)
+def _no_figure_left_open():
+    """Every test starts with no open figure: a test that checks a function closes its
+    figure must not see one another test left open (the file order above varies)."""
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
