@@ -109,11 +109,10 @@ class _Robot:
         geo, goal = self.geo, self.goal
         if self.R == 0:
             return None, np.inf
-        mine = np.flatnonzero(geo.edge_ring == self.ring_index)
-        a = geo.ring_edges[mine, 0]
-        e = geo.ring_edges[mine, 1] - a
+        mine = geo.ring_slices[self.ring_index]  # the followed ring's edges
+        a, e = geo.edge_start[mine], geo.edge_offset[mine]
         qa = np.sum(e * e, axis=1)
-        lo, hi = np.zeros(len(mine)), np.ones(len(mine))
+        lo, hi = np.zeros(len(a)), np.ones(len(a))
         if np.isfinite(self.R):  # the part of each edge within the range
             w = a - x
             qb = 2 * np.sum(w * e, axis=1)
@@ -134,7 +133,7 @@ class _Robot:
         if len(pts) == 0:
             return None, np.inf
         landing = self._landings(x, pts)
-        on_ring = landing[np.isin(geo.edge_ring[landing[:, 2].astype(int)], [self.ring_index])]
+        on_ring = landing[geo.edge_ring[landing[:, 2].astype(int)] == self.ring_index]
         within = np.linalg.norm(on_ring[:, :2] - x, axis=1) <= self.R
         return self._nearest_visible(x, on_ring[within, :2], level)
 
