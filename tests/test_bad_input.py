@@ -278,7 +278,8 @@ LIB_FAULTS = set()
 def _modules():
     names = ["lib"] + sorted(m.name for m in pkgutil.walk_packages(lib.__path__, "lib."))
     for name in names:
-        if name in DRAWING or any(part.startswith("_") for part in name.split(".")):
+        room = name.split(".")[:2]  # lib.plotting.arm is in the room lib.plotting
+        if ".".join(room) in DRAWING or any(part.startswith("_") for part in name.split(".")):
             continue
         yield importlib.import_module(name)
 
@@ -300,7 +301,10 @@ def public_callables():
             # a name the module defines, or one it exports on purpose (not a mere import)
             if obj.__module__ != module.__name__ and not exported:
                 continue
-            if not obj.__module__.startswith("lib.") or obj.__module__ in DRAWING:
+            if (
+                not obj.__module__.startswith("lib.")
+                or ".".join(obj.__module__.split(".")[:2]) in DRAWING
+            ):
                 continue
             if inspect.isclass(obj) and issubclass(obj, BaseException):
                 continue
