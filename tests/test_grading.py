@@ -187,9 +187,14 @@ def test_student_notebook_has_answer_and_check_under_each_exercise_and_no_hidden
         spec = SPECS[label[0]]
         for name in spec["names"]:
             assert re.search(rf"^{name} = \.\.\.", answer.source, re.M)
-        for _, expression, _ in spec["tests"]:
-            assert repr(expression) in check.source
+        # the check cell's tests, read back from its source (long literals are split over
+        # lines), are the visible ones, and no hidden one is among them or in the page
+        call = ast.parse(check.source).body[-1].value
+        given = {k.arg: ast.literal_eval(k.value) for k in call.keywords}
+        shown = [expression for _, expression, _ in given["tests"]]
+        assert shown == [expression for _, expression, _ in spec["tests"]]
         for _, expression, _ in spec["hidden"]:
+            assert expression not in shown
             assert expression not in text
         # the check cell holds no number that only the hidden tests (the answers) hold
         visible = numbers(check.source + "\n".join(c.source for c in nb.cells[: i + 1]))
@@ -454,8 +459,6 @@ def test_bad_specs_are_refused_naming_the_exercise(tmp_path):
 
 @pytest.mark.parametrize("label", sorted(SPECS))
 def test_the_student_cells_fit_the_column_and_carry_the_tests_unchanged(label):
-    import ast
-
     spec = SPECS[label]
     _, answer, check_cell = grading.student_cells(label, spec)
     for cell in (answer, check_cell):
