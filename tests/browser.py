@@ -462,7 +462,12 @@ def check(browser, path, build, shots, axe):
     loaded = []
     page.on("requestfinished", lambda r: loaded.append(r.url))
     page.goto(path.as_uri(), wait_until="load")
-    page.wait_for_load_state("networkidle")
+    # network idle is a hint, not a verdict (as on the phone): on a loaded machine a page of
+    # many frames may not reach it in time; the checks below wait for what they read
+    try:
+        page.wait_for_load_state("networkidle", timeout=SETTLE_MS)
+    except PlaywrightTimeout:
+        pass
     math = page.evaluate(TYPESET)
     widgets = settle(page, errors)
     violations = run_axe(page, axe)
