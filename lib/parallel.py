@@ -26,7 +26,7 @@ from itertools import product
 import numpy as np
 
 from lib import dh
-from lib._checks import finite_array, frozen, positive, within_budget
+from lib._checks import count, finite_array, frozen, positive, within_budget
 
 #: the eight working modes: one branch (0 = "+", 1 = "-") per leg A, B, C
 MODES = tuple(product((0, 1), repeat=3))
@@ -603,6 +603,48 @@ class Planar3RRR:
         alpha = 2 * np.pi * np.arange(samples) / samples
         values = self._eliminant(M, alpha[None, :])
         return np.fft.rfft(values, axis=-1) / samples
+
+    def eliminant_terms(self, theta, samples=32):
+        """The Fourier coefficients of the forward kinematics' eliminant F(alpha).
+
+        F(alpha) = 0 is the one equation in the platform's angle that the forward kinematics
+        solves (see :meth:`fk_batch`). It is a trigonometric polynomial of order 3, so its
+        coefficients of order 4 and more vanish: sampling it more often than the eight times
+        :meth:`fk_batch` does shows that they do.
+
+        Parameters
+        ----------
+        theta : array_like, shape (N, 3)
+            Active angles [rad] of legs A, B, C.
+        samples : int
+            How many equally spaced angles F is sampled at, 8 to 4096.
+
+        Returns
+        -------
+        numpy.ndarray, shape (N, samples // 2 + 1), complex
+            c_0 .. c_{samples // 2}, with F(alpha) = c_0 + 2 Re sum_k c_k e^{ik alpha} for
+            elbows measured in units of L about their mean.
+
+        Raises
+        ------
+        ValueError
+            For a bad ``theta``, ``samples`` out of range, or more than
+            :data:`lib._checks.MAX_VALUES` values in all.
+        TypeError
+            If ``samples`` is not an integer.
+
+        Examples
+        --------
+        >>> c = np.abs(Planar3RRR().eliminant_terms([[0.1, 0.2, 0.3]], samples=16))
+        >>> c.shape, bool(c[0, 4:].max() < 1e-11 * c.max())
+        ((1, 9), True)
+        """
+        theta = finite_array(theta, "theta", shape=("N", 3))
+        samples = count(samples, "samples", minimum=8, maximum=4096)
+        within_budget(theta.shape[0] * samples * 12, "theta", "values (12 a row and sample)")
+        elbows = self.elbows(theta)
+        M = (elbows - elbows.mean(axis=1, keepdims=True)) / self.L
+        return self._closure_coefficients(M, samples)
 
     def _circle_centres(self, M, alpha):
         """q_i(alpha) = M_i + r u_i(alpha) (..., 3, 2), in units of L: the centre of the

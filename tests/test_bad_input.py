@@ -188,6 +188,10 @@ OVERRIDE = {
     },
     "lib.parallel.Planar3RRR.mode_angles": {"theta": lambda: ROBOT.ik(P2).theta},
     "lib.parallel.Planar3RRR.fk_batch": {"theta": lambda: ROBOT.ik([P2], mode="+++").theta},
+    "lib.parallel.Planar3RRR.eliminant_terms": {
+        "theta": lambda: ROBOT.ik([P2], mode="+++").theta,
+        "samples": lambda: 16,
+    },
     "lib.parallel.Planar3RRR.workspace": {"alpha": lambda: 0.0, "resolution": lambda: 20.0},
     "lib.parallel.Planar3RRR.singularity_map": {"alpha": lambda: 0.0, "resolution": lambda: 20.0},
     "lib.trajectory.via_points": {"mode": lambda: "rest"},

@@ -285,9 +285,7 @@ def test_the_eliminant_is_a_trigonometric_polynomial_of_order_3(S_, L_, r_, R_, 
     # Gosselin's sextic: sampled 32 times, F(alpha) has no Fourier term beyond order 3, so the
     # eight samples the forward kinematics takes determine it exactly
     robot = Planar3RRR(S=S_, L=L_, r=r_, R=R_)
-    M = robot.elbows(np.array([theta])) / L_
-    M = M - M.mean(axis=1, keepdims=True)
-    c = np.abs(robot._closure_coefficients(M, samples=32))[0]
+    c = np.abs(robot.eliminant_terms(np.array([theta]), samples=32))[0]
     assert c[4:].max() <= 1e-11 * c.max()
 
 
@@ -513,3 +511,21 @@ def test_table_2_1_is_rendered_from_the_robot():
 def test_a_huge_or_bad_length_is_refused_by_name(kwargs, name):
     with pytest.raises(ValueError, match=f"{name} must"):
         Planar3RRR(**kwargs)
+
+
+@pytest.mark.parametrize("samples", [8, 9, 33, 4096])
+def test_the_eliminant_terms_do_not_depend_on_how_often_it_is_sampled(samples):
+    # an order-3 trigonometric polynomial is fixed by any 7 or more samples: every sample
+    # count from the smallest allowed to the largest gives the same c_0 .. c_3 and nothing more
+    robot = Planar3RRR()
+    theta = np.random.default_rng(samples).uniform(-np.pi, np.pi, (20, 3))
+    exact = robot.eliminant_terms(theta, samples=64)
+    c = robot.eliminant_terms(theta, samples=samples)
+    np.testing.assert_allclose(c[:, :4], exact[:, :4], atol=1e-12 * np.abs(exact).max())
+    assert np.abs(c[:, 4:]).max(initial=0.0) <= 1e-11 * np.abs(exact).max()
+
+
+@pytest.mark.parametrize("samples", [7, 4097])
+def test_the_eliminant_terms_refuse_a_sample_count_out_of_range(samples):
+    with pytest.raises(ValueError, match="^samples"):
+        Planar3RRR().eliminant_terms([[0.1, 0.2, 0.3]], samples=samples)
