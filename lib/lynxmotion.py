@@ -648,6 +648,10 @@ def pitch_arcs(positions):
 
 def _on_arcs(arcs, psi):
     """(...) bool: whether pitch ``psi`` (...) lies on one of ``arcs`` (..., k, 2)."""
+    # the pitch as an angle the way ik takes it, through its sine and cosine: a pitch of
+    # 1e15 rad differs from its reduction mod the float 2 pi by hundredths of a radian, which
+    # would put it on an arc that ik does not solve
+    psi = np.arctan2(np.sin(psi), np.cos(psi))
     with np.errstate(invalid="ignore"):
         offset = np.mod(psi[..., None] - arcs[..., 0], 2 * np.pi)
         return np.any(offset <= arcs[..., 1] - arcs[..., 0] + 1e-12, axis=-1)
@@ -804,10 +808,20 @@ class IKExplanation:
 def format_arcs(arcs):
     """Arcs of pitch (m, 2) [rad] as text in whole degrees: ``"-120 to 30 deg"``, arcs
     through 180 deg written with their end turned back (``"150 to -150 deg via 180"``).
+
+    ``arcs`` are as :func:`merge_arcs` returns them: ``start`` in [-pi, pi], each arc running
+    forward by at most a whole turn; anything else raises ``ValueError`` (a NaN or inf too).
     """
     arcs = finite_array(arcs, "arcs", last=2)
     if arcs.ndim != 2:
         raise ValueError(f"arcs must have shape (k, 2), got shape {arcs.shape}")
+    length = arcs[:, 1] - arcs[:, 0]
+    if np.any(length < 0) or np.any(length > 2 * np.pi + 1e-9):
+        raise ValueError(
+            "arcs must each run forward by at most a whole turn (0 <= end - start <= 2 pi)"
+        )
+    if np.any(np.abs(arcs[:, 0]) > np.pi + 1e-9):
+        raise ValueError("arcs must start within [-pi, pi] (as merge_arcs gives them)")
     if len(arcs) == 1 and arcs[0, 1] - arcs[0, 0] >= 2 * np.pi - 1e-12:
         return "every pitch"
     parts = []

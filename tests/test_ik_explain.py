@@ -150,3 +150,31 @@ def test_the_explanation_at_full_reach_names_the_pitch_that_reaches():
     told = L.ik_explain(p, np.radians(5))
     assert told.reason == "reach"
     assert abs(told.nearest_pitch) < 1e-5
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_a_huge_pitch_is_on_the_arcs_exactly_when_ik_solves_it(seed):
+    # ik takes a pitch through its sine and cosine; far from zero (1e3 rad up to the 1e50 that
+    # lib accepts, both signs) the arcs must still agree with ik point by point
+    rng = np.random.default_rng(200 + seed)
+    p = _targets(rng, 1500)
+    psi = rng.choice([-1, 1], len(p)) * 10.0 ** rng.uniform(3, 50, len(p))
+    psi[:20] = np.float64(2**53) * np.arange(1, 21)  # integers too big to hold a fraction
+    on = L.pitch_arcs(p).contains(psi)
+    assert np.array_equal(on, _solvable(p, psi))
+    assert 0.1 < on.mean() < 0.9  # both answers were tried
+
+
+@pytest.mark.parametrize(
+    "arcs",
+    [[[1.0, 0.5]], [[-1.0, 2 * np.pi]], [[4.0, 4.5]], [[-3.5, -3.0]], [[0.0, np.nan]]],
+)
+def test_format_arcs_refuses_arcs_merge_arcs_never_gives(arcs):
+    with pytest.raises(ValueError, match="^arcs"):
+        L.format_arcs(arcs)
+
+
+def test_format_arcs_takes_the_ends_of_its_range():
+    assert L.format_arcs(np.empty((0, 2))) == "no pitch"
+    assert L.format_arcs([[-np.pi, np.pi]]) == "every pitch"
+    assert L.format_arcs([[np.pi, np.pi + 0.5]]) == "180 to -151 deg via 180"
