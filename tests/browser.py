@@ -10,7 +10,13 @@ A page also fails when it logs a JavaScript error, a request fails, an image doe
 math is left untypeset, an animation's controls are missing or unnamed (every button an
 accessible name, every slider a label) or stepping it by button or key does not change its
 frame, or a widget view is not rendered, an image has no alt text, or a panel of the book does
-not answer its controls in the page as lib does (see "the static panels" below). On a chapter
+not answer its controls in the page as lib does (see "the static panels" below), or when a
+reader could not use a control of a panel or a player (tests/browser_input.py): every
+control's label (a button's icon) must be seen at 1280 and at 390 px (drawn in the window, not
+clipped, covered, hidden or transparent, type of at least 12 px, contrast of at least 4.5:1,
+3:1 for large text and icons) and its accessible name hold that label; from the top of the
+page Tab must reach every control in document order, show where the focus is, and the
+control's key (an arrow, Enter or Space) change the drawing or the frame. On a chapter
 page it then opens every worked solution (a dropdown, closed until clicked) and fails when one
 was open before the click, stays closed after it, or holds a figure that does not load, or when
 the page has fewer than four solutions or none with a figure. Full-page screenshots (and, for
@@ -23,7 +29,8 @@ serious violation, a code block, output, table, image, figure, panel or player w
 column fails it at either size (on the phone a table of many columns may scroll in the
 theme's own table box, as a display equation may in its own), and so does a phone page that
 scrolls sideways; on the phone
-each panel's slider and each player's next-frame button is tapped and must change the picture.
+every control of every panel and player is tapped and must change the picture (or the drawing
+says why not), and a page with panels or players where no control could be tapped fails.
 Before the book, these reading checks run on small pages made to fail them (see "the checks
 checked" below); a check that passes one of them stops the run.
 
@@ -39,6 +46,7 @@ import tempfile
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
+import browser_input
 import browser_panels
 import fetch_axe
 import numpy as np
@@ -307,6 +315,7 @@ def check_phone(browser, path, axe, shots, name):
             pass
         page.wait_for_load_state("load")  # a page that redirects (index.html) has moved on
         settle(page, errors)
+        labelled, label_problems = browser_input.labels(page, "390x844")
         violations = run_axe(page, axe, AXE_PHONE)
         page.screenshot(path=shots / f"{name}_phone.png")
         touched, touch_problems = check_touch(page)
@@ -330,48 +339,16 @@ def check_phone(browser, path, axe, shots, name):
     problems = network_problems(net) + [f"JavaScript errors on the phone: {errors[:3]}"] * bool(
         errors
     )
-    problems += axe_problems(violations, "390x844") + touch_problems
+    problems += axe_problems(violations, "390x844") + touch_problems + label_problems
     problems += overflow_problems(found, "390x844", sideways=True)
+    touched = {**touched, "labelled_390": labelled["labelled"]}
     return {"violations": violations, "overflow": found, "touched": touched}, problems
 
 
 def check_touch(page):
-    """Tap every panel's first slider a quarter of its track away from its thumb, and every
-    player's next-frame button: the picture must change. Taps, not clicks: the phone's
-    context has touch and no mouse."""
-    problems, touched = [], 0
-    for n, root in enumerate(page.query_selector_all(".book-panel")):
-        kind = root.get_attribute("data-kind")
-        slider = root.query_selector("input[type=range]")
-        if not slider:
-            continue
-        slider.scroll_into_view_if_needed()
-        before = _evaluate_with_read(page, "r => READ(r)", root)
-        value = slider.evaluate("c => (c.value - c.min) / (c.max - c.min)")
-        box = slider.bounding_box()
-        target = 0.25 if value > 0.5 else 0.75
-        page.touchscreen.tap(
-            box["x"] + 8 + target * (box["width"] - 16), box["y"] + box["height"] / 2
-        )
-        page.wait_for_timeout(100)
-        after = _evaluate_with_read(page, "r => READ(r)", root)
-        touched += 1
-        if after["svg"] == before["svg"]:
-            problems.append(f"panel {n} ({kind}): a tap on its slider changed nothing")
-    for n, player in enumerate(page.query_selector_all("div.animation")):
-        button = player.query_selector('button[title="Next frame"]')
-        img = player.query_selector("img")
-        if not (button and img):
-            continue  # the desktop check names a player without its controls
-        button.scroll_into_view_if_needed()
-        before = img.evaluate("i => i.src")
-        box = button.bounding_box()
-        page.touchscreen.tap(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
-        page.wait_for_timeout(100)
-        touched += 1
-        if img.evaluate("i => i.src") == before:
-            problems.append(f"animation {n}: a tap on next frame did not step it")
-    return touched, problems
+    """Tap every control of every panel and player (tests/browser_input.py): each tap must
+    change the picture. Taps, not clicks: the phone's context has touch and no mouse."""
+    return browser_input.check_touch(page)
 
 
 def pages(build):
@@ -470,6 +447,7 @@ def check(browser, path, build, shots, axe):
         pass
     math = page.evaluate(TYPESET)
     widgets = settle(page, errors)
+    inputs, input_problems = browser_input.check(page)  # labels, Tab and keys, on a fresh page
     violations = run_axe(page, axe)
     broken_images = page.evaluate(IMAGES)
     animations = check_animations(page)
@@ -513,6 +491,7 @@ def check(browser, path, build, shots, axe):
         if solutions and not any(sol["images"] for sol in solutions):
             problems.append("no worked solution shows a figure")
     problems += panel_problems + module_problems
+    problems += input_problems
     if page_has_module and not panels:
         problems.append("loads the panels' module but shows no panel")
     problems += axe_problems(violations, "1280x900") + overflow_problems(overflow, "1280x900")
@@ -532,6 +511,7 @@ def check(browser, path, build, shots, axe):
         "axe": {"1280x900": violations, "390x844": phone["violations"]},
         "overflow": {"1280x900": overflow, "390x844": phone["overflow"]},
         "touched": phone["touched"],
+        "input": inputs,
         "files": page_files(path, loaded),
         "html": str(path.resolve()),
         "problems": problems,
@@ -933,7 +913,7 @@ def reading_lines(report):
             f" and {found['scrolling_tables']} tables scrolling in their own box;"
             f" page {found['scroll_width']} px wide"
         )
-    lines.append(f"       touch: {report['touched']} sliders and players tapped")
+    lines.append("       " + browser_input.report_line(report["input"], report["touched"]))
     return lines
 
 
@@ -993,7 +973,11 @@ def self_test(browser, axe):
                     f" {'390' if phone else '1280'} px: expected"
                     f" {want or 'no problem'!r}, got {found or 'no problem'}"
                 )
-    return lines, ok
+    # the controls' checks (labels, Tab, touch) on pages of their own
+    more, more_ok = browser_input.self_test(
+        lambda phone: offline_context(browser, **(PHONE if phone else {"viewport": DESKTOP}))[0]
+    )
+    return lines + more, ok and more_ok
 
 
 def main(build=Path("book/_build/html")):

@@ -1,0 +1,764 @@
+"""Can a reader use the book's controls? Checks that tests/browser.py runs on every page.
+
+The controls are every input, select and button of a static panel (``.book-panel``, drawn
+by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotting/player.py).
+
+- ``labels(page, size)``, at 1280 and at 390 px: every control's visible label (its
+  ``<label>``; a button's own text, or its icon) is really seen once scrolled into view: its
+  text is drawn (non-zero boxes, at least 12 px high), at least 90 % of it inside the window
+  and inside every box that clips it (overflow, ``clip``, no ``clip-path``), not under another
+  element, ``visibility: visible``, at least 12 px type, and its colour, with the opacity of
+  it and its ancestors, against the background behind it at least 4.5:1 (3:1 for large text
+  and for an icon). Every control's accessible name, as Chromium computes it (its
+  accessibility tree, read over CDP), is not empty and holds the visible label's text.
+- ``tab_walk(page)``, at 1280 px: from the top of the page, Tab (at most once per tabbable
+  element of the page, and some) reaches every control, in document order; the focused
+  control shows an indicator (an outline or a box shadow it does not have unfocused); and the
+  key that operates it (an arrow on a slider or a select, Enter or Space on a button) changes
+  the panel's drawing or the player's frame (the speed slider: the speed it shows), or the
+  panel's drawing says why not (a visible ``.explain`` text, as for an IK target out of
+  reach). The key's opposite puts a slider or select back.
+- ``check_touch(page)``, on the phone (touch, no mouse): every control is tapped (a slider
+  away from its thumb, a select then its next option picked, a button at its centre), the
+  tapped point must be on the control (not under another element), and the tap must change
+  the picture as the key does. A page with panels or players where no control was tapped
+  fails.
+
+``self_test(new_context)`` runs these checks on small pages, each made to fail one of them
+(see SELF_TESTS), and on a clean page that must pass them all.
+"""
+
+import tempfile
+from pathlib import Path
+
+import matplotlib
+import matplotlib.pyplot as plt
+
+from lib import widgets
+from lib.plotting.player import Animation, animation_html
+
+MAX_TABS = 3000  # the Tab walk's bound, whatever the page holds
+TAP_WAIT_MS = 120
+PLAY_WAIT_MS = 4000  # how long a player that was started may take to show its next frame
+
+# the JavaScript every evaluation below starts with
+JS = r"""
+const ROOTS = '.book-panel, div.animation';
+const CONTROLS = ['input', 'select', 'button'].flatMap(t =>
+  ['.book-panel ', 'div.animation '].map(r => r + t)).join(', ');
+const controls = () => [...document.querySelectorAll(CONTROLS)];
+function where(c) {
+  const root = c.closest(ROOTS);
+  const all = [...document.querySelectorAll(root.matches('.book-panel') ? '.book-panel'
+                                                                          : 'div.animation')];
+  const n = all.indexOf(root);
+  const name = c.dataset.act || c.name || (c.className || '').replace('anim-', '') || c.id;
+  return root.matches('.book-panel')
+    ? `panel ${n} (${root.dataset.kind}) control ${name}`
+    : `player ${n} control ${name}`;
+}
+function picture(c) {  // what a control changes: the panel's drawing, the player's frame
+  const root = c.closest(ROOTS);
+  if (root.matches('.book-panel')) {
+    const svg = root.querySelector('svg');
+    const why = [...svg.querySelectorAll('.explain text')].filter(t =>
+      t.textContent.trim() && t.getBBox().width > 0);
+    return {shown: svg.innerHTML, explained: why.length > 0};
+  }
+  const img = root.querySelector('img');
+  const play = root.querySelector('button[data-act="play"]');
+  const speed = root.querySelector('output[for$="-speed"]');
+  return {shown: c.matches('.anim-speed') ? (speed ? speed.textContent : '') : img.src,
+          explained: false, playing: play ? play.getAttribute('aria-label') : ''};
+}
+const canvas = document.createElement('canvas');
+canvas.width = canvas.height = 1;
+const pen = canvas.getContext('2d', {willReadFrequently: true});
+function rgba(css) {  // any CSS colour as [r, g, b, a], a from 0 to 1
+  pen.clearRect(0, 0, 1, 1);
+  pen.fillStyle = 'rgba(0, 0, 0, 0)';
+  pen.fillStyle = css;
+  pen.fillRect(0, 0, 1, 1);
+  const d = pen.getImageData(0, 0, 1, 1).data;
+  return [d[0], d[1], d[2], d[3] / 255];
+}
+const over = (top, below) => [0, 1, 2].map(i => top[i] * top[3] + below[i] * (1 - top[3]))
+                                      .concat([1]);
+function luminance(c) {
+  const [r, g, b] = c.slice(0, 3).map(v => {
+    v /= 255;
+    return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4;
+  });
+  return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+}
+function background(el) {  // the opaque colour behind el: its ancestors' backgrounds composed
+  const layers = [];
+  for (let e = el; e; e = e.parentElement) {
+    const s = getComputedStyle(e);
+    if (s.backgroundImage !== 'none') return {image: true};
+    const c = rgba(s.backgroundColor);
+    if (c[3] > 0) layers.push(c);
+    if (c[3] >= 1) break;
+  }
+  return {colour: layers.reverse().reduce((below, top) => over(top, below), [255, 255, 255, 1])};
+}
+function opacity(el) {
+  let o = 1;
+  for (let e = el; e; e = e.parentElement) o *= Number(getComputedStyle(e).opacity);
+  return o;
+}
+function clipRect(e, s) {  // the box an element clips its content to, or null
+  const r = e.getBoundingClientRect();
+  let box = null;
+  if (s.overflowX !== 'visible' || s.overflowY !== 'visible') {
+    const [x, y] = [r.left + e.clientLeft, r.top + e.clientTop];
+    box = {left: x, top: y, right: x + e.clientWidth, bottom: y + e.clientHeight};
+    if (s.overflowX === 'visible') { box.left = -Infinity; box.right = Infinity; }
+    if (s.overflowY === 'visible') { box.top = -Infinity; box.bottom = Infinity; }
+  }
+  const m = s.clip.match(/^rect\((.*)\)$/);
+  if (m && ['absolute', 'fixed'].includes(s.position)) {
+    const [t, rt, b, l] = m[1].split(/[\s,]+/);
+    const at = (v, from, auto) => (v === 'auto' ? auto : from + parseFloat(v));
+    const c = {top: at(t, r.top, r.top), right: at(rt, r.left, r.right),
+               bottom: at(b, r.top, r.bottom), left: at(l, r.left, r.left)};
+    box = box ? {left: Math.max(box.left, c.left), top: Math.max(box.top, c.top),
+                 right: Math.min(box.right, c.right), bottom: Math.min(box.bottom, c.bottom)} : c;
+  }
+  return box;
+}
+function seen(label, icon, c, note = {}) {  // why a label (text, or an icon) is not seen, or ''
+  const rects = [];
+  if (icon) {
+    const r = label.getBoundingClientRect();
+    if (r.width > 0 && r.height > 0) rects.push(r);
+  } else {
+    const range = document.createRange();
+    range.selectNodeContents(label);
+    rects.push(...[...range.getClientRects()].filter(r => r.width > 0 && r.height > 0));
+  }
+  if (!rects.length) return 'no text or icon is drawn (no box)';
+  const tall = Math.max(...rects.map(r => r.height));
+  if (tall < 12 || (icon && Math.min(...rects.map(r => r.width)) < 12))
+    return `drawn only ${tall.toFixed(1)} px high`;
+  const view = {left: 0, top: 0, right: Math.min(innerWidth, document.documentElement.clientWidth),
+                bottom: innerHeight};
+  const clips = [['the window', view]];
+  for (let e = label; e; e = e.parentElement) {
+    const s = getComputedStyle(e);
+    const tag = e.tagName.toLowerCase();
+    if (s.clipPath !== 'none') return `clipped by clip-path ${s.clipPath} (on ${tag})`;
+    const box = clipRect(e, s);
+    if (box) clips.push([e === label ? 'its own box' : `a ${tag}`, box]);
+  }
+  for (const r of rects) {
+    for (const [name, b] of clips) {
+      const w = Math.max(0, Math.min(r.right, b.right) - Math.max(r.left, b.left));
+      const h = Math.max(0, Math.min(r.bottom, b.bottom) - Math.max(r.top, b.top));
+      if (w < 0.9 * r.width || h < 0.9 * r.height)
+        return (name === 'the window' ? 'off screen' : `clipped by ${name}`)
+          + ` (${Math.round(100 * w * h / (r.width * r.height))} % of it shown)`;
+    }
+  }
+  const s = getComputedStyle(label);
+  if (s.visibility !== 'visible') return `visibility ${s.visibility}`;
+  const r = rects[0];
+  const hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+  const own = hit && (hit === label || label.contains(hit) || hit === c);
+  if (!own) return `under another element (${hit ? hit.tagName.toLowerCase() + '.'
+                                              + String(hit.className).split(' ')[0] : 'none'})`;
+  const bg = background(label);
+  if (bg.image) return 'on a background image, whose contrast this check cannot judge';
+  let colour, large;
+  if (icon) {
+    const paint = [...label.querySelectorAll('path, rect, circle, polygon, use')].map(p => {
+      const ps = getComputedStyle(p);
+      const fill = ps.fill !== 'none' ? ps.fill : ps.stroke;
+      const a = rgba(fill);
+      a[3] *= Number(ps.fillOpacity) * opacity(p);
+      return a;
+    });
+    if (!paint.length) return 'an icon with nothing drawn in it';
+    colour = paint.reduce((a, b) => (a[3] >= b[3] ? a : b));
+    large = true;
+  } else {
+    const sizes = [];
+    const walker = document.createTreeWalker(label, NodeFilter.SHOW_TEXT);
+    while (walker.nextNode()) {
+      if (walker.currentNode.textContent.trim())
+        sizes.push(parseFloat(getComputedStyle(walker.currentNode.parentElement).fontSize));
+    }
+    const size = Math.min(...sizes);
+    note.size = size;
+    if (size < 12) return `type of ${size} px, under 12 px`;
+    const bold = Number(s.fontWeight) >= 700;
+    large = size >= 24 || (bold && size >= 18.66);
+    colour = rgba(s.webkitTextFillColor || s.color);
+    colour[3] *= opacity(label);
+  }
+  const fg = over(colour, bg.colour);
+  const [a, b] = [luminance(fg), luminance(bg.colour)];
+  const ratio = (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+  const need = large ? 3 : 4.5;
+  note.ratio = ratio;
+  if (ratio < need) return `contrast ${ratio.toFixed(2)}:1, under ${need}:1`
+    + ` (colour rgba(${colour.map(v => +v.toFixed(2))}) over rgb(${bg.colour.slice(0, 3)}))`;
+  return '';
+}
+function labelOf(c) {  // [element, is it an icon, its text]
+  if (c.tagName === 'BUTTON') {
+    if (c.innerText.trim()) return [c, false, c.innerText.trim()];
+    const icon = [...c.querySelectorAll('svg, img')].find(i =>
+      !i.hasAttribute('hidden') && getComputedStyle(i).display !== 'none');
+    return icon ? [icon, true, ''] : [null, false, ''];
+  }
+  let label = c.labels && c.labels[0];
+  if (!label && c.getAttribute('aria-labelledby'))
+    label = document.getElementById(c.getAttribute('aria-labelledby').split(' ')[0]);
+  return label ? [label, false, label.textContent.trim()] : [null, false, ''];
+}
+"""
+
+LABELS = (
+    "() => {"
+    + JS
+    + """
+  const out = [];
+  for (const c of controls()) {
+    const [label, icon, text] = labelOf(c);
+    let why = label ? '' : 'no label';
+    const note = {};
+    if (label) {
+      c.scrollIntoView({block: 'center', inline: 'nearest'});
+      why = seen(label, icon, c, note);
+    }
+    out.push({where: where(c), text, icon, why, ...note});
+  }
+  window.scrollTo(0, 0);
+  return out;
+}"""
+)
+
+
+def accessible_names(page):
+    """Every control's accessible name, as Chromium's accessibility tree has it, in order."""
+    cdp = page.context.new_cdp_session(page)
+    try:
+        root = cdp.send("DOM.getDocument", {"depth": 0})["root"]["nodeId"]
+        selector = page.evaluate("() => {" + JS + "; return CONTROLS; }")
+        ids = cdp.send("DOM.querySelectorAll", {"nodeId": root, "selector": selector})["nodeIds"]
+        names = []
+        for node in ids:
+            tree = cdp.send(
+                "Accessibility.getPartialAXTree", {"nodeId": node, "fetchRelatives": False}
+            )
+            names.append(
+                str(tree["nodes"][0].get("name", {}).get("value", "")) if tree["nodes"] else ""
+            )
+        return names
+    finally:
+        cdp.detach()
+
+
+def _words(text):
+    return " ".join(text.split()).lower()
+
+
+def labels(page, size):
+    """Every control's label seen, and its accessible name holding it: (report, problems);
+    the report counts the controls and gives the least contrast and the smallest type of
+    their text labels."""
+    found = page.evaluate(LABELS)
+    names = accessible_names(page)
+    problems = []
+    texts = [c["ratio"] for c in found if "ratio" in c and not c["icon"]]
+    icons = [c["ratio"] for c in found if "ratio" in c and c["icon"]]
+    sizes = [c["size"] for c in found if "size" in c]
+    report = {
+        "labelled": len(found),
+        "least_contrast": round(min(texts), 2) if texts else None,
+        "least_icon_contrast": round(min(icons), 2) if icons else None,
+        "smallest_type_px": min(sizes) if sizes else None,
+    }
+    if len(names) != len(found):
+        return report, [
+            f"{len(found)} controls in the page, {len(names)} in its accessibility tree"
+        ]
+    for c, name in zip(found, names, strict=True):
+        if c["why"]:
+            thing = "icon" if c["icon"] else f"label {c['text']!r}"
+            problems.append(f"{c['where']}: its {thing} is not seen at {size}: {c['why']}")
+        if not name.strip():
+            problems.append(f"{c['where']}: its accessible name is empty")
+        elif c["text"] and _words(c["text"]) not in _words(name):
+            problems.append(
+                f"{c['where']}: its accessible name {name!r} does not hold its label {c['text']!r}"
+            )
+    return report, problems
+
+
+# ------------------------------------------------------------------ Tab
+# getting the control's state ready for its key or tap: a player's "first frame" button is
+# tried away from the first frame, its "last frame" away from the last
+PREPARE = (
+    "k => {"
+    + JS
+    + """
+  const c = controls()[k];
+  const root = c.closest(ROOTS);
+  const frame = root.querySelector('input.anim-frame');
+  const act = c.dataset.act || '';
+  const setFrame = v => {
+    frame.value = v;
+    frame.dispatchEvent(new Event('input', {bubbles: true}));
+  };
+  if (frame && act === 'first' && Number(frame.value) === 0) setFrame(Math.floor(frame.max / 2));
+  if (frame && act === 'last' && Number(frame.value) === Number(frame.max)) setFrame(0);
+  const out = {where: where(c), tag: c.tagName.toLowerCase(), type: c.type || '', act,
+               before: picture(c)};
+  if (c.matches('input[type=range]')) {
+    const frac = (c.value - c.min) / ((c.max - c.min) || 1);
+    const up = Number(c.value) < Number(c.max);
+    Object.assign(out, {frac, key: up ? 'ArrowRight' : 'ArrowLeft',
+                        back: up ? 'ArrowLeft' : 'ArrowRight'});
+  } else if (c.tagName === 'SELECT') {
+    const up = c.selectedIndex < c.options.length - 1;
+    Object.assign(out, {key: up ? 'ArrowDown' : 'ArrowUp', back: up ? 'ArrowUp' : 'ArrowDown',
+                        next: c.options[c.selectedIndex + (up ? 1 : -1)].value});
+  } else {  // buttons: Enter on some, Space on others, so that both keys are tried
+    out.key = ['previous', 'next'].includes(act) ? 'Space' : 'Enter';
+  }
+  return out;
+}"""
+)
+
+PICTURE = "k => {" + JS + "; return picture(controls()[k]); }"
+
+FOCUS_STYLE = """e => {
+  const s = getComputedStyle(e);
+  return [s.outlineStyle, s.outlineWidth, s.outlineColor, s.outlineOffset, s.boxShadow]
+    .join('|');
+}"""
+
+WALK_START = (
+    "() => {"
+    + JS
+    + """
+  const style = """
+    + FOCUS_STYLE
+    + """;
+  window.__inputWalk = controls().map(style);
+  // the page is fresh (the walk runs before any other check touches it): with nothing
+  // focused, the first Tab goes to the first element of the page's focus order
+  if (document.activeElement) document.activeElement.blur();
+  window.scrollTo(0, 0);
+  const tabbable = [...document.querySelectorAll('*')].filter(e => e.tabIndex >= 0
+    && !e.disabled && e.getClientRects().length).length;
+  return {controls: window.__inputWalk.length, tabbable};
+}"""
+)
+
+WALK_AT = (
+    "() => {"
+    + JS
+    + """
+  const style = """
+    + FOCUS_STYLE
+    + """;
+  const e = document.activeElement;
+  const k = controls().indexOf(e);
+  const outside = !e || e === document.body || e === document.documentElement;
+  if (k < 0) return {k, outside};
+  const s = getComputedStyle(e);
+  const outline = s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 1
+                  && rgba(s.outlineColor)[3] > 0;
+  const shadow = s.boxShadow !== 'none';
+  return {k, outside, where: where(e), style: style(e), unfocused: window.__inputWalk[k],
+          indicator: (outline || shadow) && style(e) !== window.__inputWalk[k]};
+}"""
+)
+
+WALK_END = """() => {
+  delete window.__inputWalk;
+  document.querySelectorAll('div.animation button[data-act="play"]').forEach(b => {
+    if (b.getAttribute('aria-label') === 'Pause') b.click(); });
+  if (document.activeElement) document.activeElement.blur();
+  window.scrollTo(0, 0);
+}"""
+
+
+def _changed(before, after):
+    """Whether a control's key or tap changed its picture, or the picture says why not."""
+    return after["shown"] != before["shown"] or (before["explained"] and after["explained"])
+
+
+def _operate(page, k, info, act_on, how):
+    """Operate control k (``act_on(step)`` presses its key or taps it); a problem or None."""
+    before = info["before"]
+    act_on("key")
+    if info["act"] == "play":  # playing: the frames move on by themselves, and it pauses
+        try:
+            page.wait_for_function(
+                "([k, src]) => {" + JS + "; return picture(controls()[k]).shown !== src; }",
+                arg=[k, before["shown"]],
+                timeout=PLAY_WAIT_MS,
+            )
+        except Exception:  # noqa: BLE001 - a timeout is the finding
+            pass
+        playing = page.evaluate(PICTURE, k)
+        act_on("again")
+        paused = page.evaluate(PICTURE, k)
+        if not (playing["shown"] != before["shown"] and playing["playing"] == "Pause"):
+            return f"{info['where']}: {how} did not play the animation"
+        if paused["playing"] != "Play":
+            return f"{info['where']}: {how} a second time did not pause it"
+        return None
+    page.wait_for_timeout(20)
+    after = page.evaluate(PICTURE, k)
+    act_on("back")
+    if not _changed(before, after):
+        thing = "frame" if info["act"] else "picture"
+        return f"{info['where']}: {how} changed nothing (its {thing} is the same)"
+    return None
+
+
+def tab_walk(page):
+    """Tab from the top of the page through it: every control reached, in document order,
+    with a focus indicator, and operated by its key. Returns (report, problems)."""
+    start = page.evaluate(WALK_START)
+    n = start["controls"]
+    bound = min(start["tabbable"] + 20, MAX_TABS)
+    reached, problems, presses = [], [], 0
+    while n and presses < bound and len(reached) < n:
+        page.keyboard.press("Tab")
+        presses += 1
+        at = page.evaluate(WALK_AT)
+        if at["outside"] and presses > 1:
+            break  # past the end of the page
+        if at["k"] < 0 or at["k"] in reached:
+            continue
+        k = at["k"]
+        if reached and k < max(reached):
+            problems.append(f"{at['where']}: reached by Tab out of document order")
+        reached.append(k)
+        if not at["indicator"]:
+            problems.append(
+                f"{at['where']}: no visible focus indicator when reached by Tab"
+                f" (focused {at['style']!r}, unfocused {at['unfocused']!r})"
+            )
+        info = page.evaluate(PREPARE, k)
+
+        def press(step, info=info):
+            if step == "key" or step == "again":
+                page.keyboard.press("Space" if step == "again" else info["key"])
+            elif info.get("back"):
+                page.keyboard.press(info["back"])
+
+        found = _operate(page, k, info, press, f"its key ({info['key']})")
+        if found:
+            problems.append(found)
+    missing = page.evaluate(
+        "ks => {" + JS + "; return ks.map(k => where(controls()[k])); }",
+        [k for k in range(n) if k not in reached],
+    )
+    problems += [f"{m}: unreachable by Tab ({presses} presses from the top)" for m in missing]
+    page.evaluate(WALK_END)
+    return {"controls": n, "tabbed": len(reached), "presses": presses}, problems
+
+
+def check(page, size="1280x900"):
+    """The labels and the Tab walk on a page at the laptop's width: (report, problems)."""
+    labelled, problems = labels(page, size)
+    report, found = tab_walk(page)
+    return {**labelled, **report}, problems + found
+
+
+# ------------------------------------------------------------------ touch
+TAP_POINT = (
+    "([k, x, y]) => {"
+    + JS
+    + """
+  const c = controls()[k];
+  c.scrollIntoView({block: 'center', inline: 'nearest'});
+  const r = c.getBoundingClientRect();
+  if (!(r.width > 0 && r.height > 0)) return {why: 'it has no box to tap'};
+  // a slider away from its thumb (x is the fraction of its track), anything else at its centre
+  const px = x === null ? r.left + r.width / 2 : r.left + 8 + x * (r.width - 16);
+  const py = r.top + r.height * y;
+  const hit = document.elementFromPoint(px, py);
+  if (!(hit && (hit === c || c.contains(hit))))
+    return {why: `the tapped point is under another element (${hit ? hit.tagName.toLowerCase()
+            + '.' + String(hit.className).split(' ')[0] : 'none'})`};
+  return {x: px, y: py};
+}"""
+)
+
+
+def check_touch(page):
+    """Tap every control (the phone's context has touch and no mouse): each must change the
+    picture. Returns ({"tapped": count, "controls": count}, problems)."""
+    n, roots = page.evaluate(
+        "() => {" + JS + "; return [controls().length, document.querySelectorAll(ROOTS).length]; }"
+    )
+    problems, tapped = [], 0
+    for k in range(n):
+        info = page.evaluate(PREPARE, k)
+        x = None
+        if info["tag"] == "input" and info["type"] == "range":
+            x = 0.15 if info["frac"] > 0.5 else 0.85
+        point = page.evaluate(TAP_POINT, [k, x, 0.5])
+        if point.get("why"):
+            problems.append(f"{info['where']}: cannot be tapped: {point['why']}")
+            continue
+        tapped += 1
+
+        def tap(step, info=info, point=point, k=k):
+            if step == "back":
+                return
+            page.touchscreen.tap(point["x"], point["y"])
+            page.wait_for_timeout(TAP_WAIT_MS)
+            if info["tag"] == "select" and step == "key":
+                # a tap opens the phone's own list of options, which a page cannot reach;
+                # the tap must have focused the select, then the next option is picked
+                control = page.evaluate_handle("k => {" + JS + "; return controls()[k]; }", k)
+                control = control.as_element()
+                if control.evaluate("c => document.activeElement === c"):
+                    control.select_option(info["next"])
+                else:
+                    problems.append(f"{info['where']}: a tap did not focus it")
+
+        found = _operate(page, k, info, tap, "a tap")
+        if found:
+            problems.append(found)
+    if roots and not tapped:
+        problems.append(
+            f"none of the page's {n} controls of {roots} panels and players could be tapped"
+        )
+    return {"controls": n, "tapped": tapped}, problems
+
+
+# ------------------------------------------------------------------ the checks checked
+# A clean page (a real panel, with sliders and a select, and a real player, with the book's
+# own script) that must pass every check above, and pages made each to fail one of them:
+# (what is added to the clean page, where it is checked, what must be reported).
+
+LABEL_AT = ("labels 1280", "labels 390")
+SELF_TESTS = {
+    "clean": ("", ("labels 1280", "labels 390", "tab", "touch"), None),
+    "label-sr-only": (
+        "<style>.book-panel label[for$='-x']{position:absolute;width:1px;height:1px;padding:0;"
+        "margin:-1px;overflow:hidden;clip:rect(0,0,0,0);white-space:nowrap;border:0}</style>",
+        LABEL_AT,
+        "clipped by its own box",
+    ),
+    "label-clip-path": (
+        "<style>.book-panel label[for$='-x']{clip-path:inset(50%)}</style>",
+        LABEL_AT,
+        "clipped by clip-path",
+    ),
+    "label-opacity-0": (
+        "<style>.book-player label[for$='-frame']{opacity:0}</style>",
+        LABEL_AT,
+        "contrast 1.00:1",
+    ),
+    "label-transparent": (
+        "<style>.book-panel label[for$='-alpha']{color:transparent}</style>",
+        LABEL_AT,
+        "contrast 1.00:1",
+    ),
+    "label-colour-of-background": (
+        "<style>.book-panel label[for$='-y']{color:#fafafa;background:#fafafa}</style>",
+        LABEL_AT,
+        "contrast 1.00:1",
+    ),
+    "label-faint": (
+        "<style>.book-panel label[for$='-mode']{color:#999}</style>",
+        LABEL_AT,
+        "under 4.5:1",
+    ),
+    "label-font-size-0": (
+        "<style>.book-panel label[for$='-x']{font-size:0}</style>",
+        LABEL_AT,
+        "no text or icon is drawn",
+    ),
+    "label-small-type": (
+        "<style>.book-player label[for$='-speed']{font-size:11px}</style>",
+        LABEL_AT,
+        "type of 11 px, under 12 px",
+    ),
+    "label-shrunk": (
+        "<style>.book-panel label[for$='-x']{display:inline-block;transform:scale(.5)}</style>",
+        LABEL_AT,
+        "drawn only",
+    ),
+    "label-off-screen": (
+        "<style>.book-panel label[for$='-x']{position:absolute;left:-10000px}</style>",
+        LABEL_AT,
+        "off screen",
+    ),
+    "label-hidden": (
+        "<style>.book-panel label[for$='-x']{visibility:hidden}</style>",
+        LABEL_AT,
+        "visibility hidden",
+    ),
+    "label-covered": (
+        "<style>.book-panel .panel-control{position:relative}.book-panel .panel-control::before"
+        "{content:'';position:absolute;left:0;top:0;width:8em;height:100%;background:#fff}"
+        "</style>",
+        LABEL_AT,
+        "under another element",
+    ),
+    "icon-faint": (
+        "<style>.book-player button[data-act='next'] svg{opacity:.2}</style>",
+        LABEL_AT,
+        "its icon is not seen",
+    ),
+    "name-not-label": (
+        "<script>document.querySelector('.book-panel input[name=x]')"
+        ".setAttribute('aria-label', 'the first slider')</script>",
+        ("labels 1280",),
+        "does not hold its label",
+    ),
+    "name-empty": (
+        "<script>const b = document.querySelector('.book-player button[data-act=next]');"
+        "b.removeAttribute('aria-label'); b.removeAttribute('title');</script>",
+        ("labels 1280",),
+        "accessible name is empty",
+    ),
+    "tab-unreachable": (
+        "<script>document.querySelector('.book-panel input[name=y]').tabIndex = -1</script>",
+        ("tab",),
+        "unreachable by Tab",
+    ),
+    "tab-out-of-order": (
+        "<script>document.querySelector('.book-player button[data-act=last]').tabIndex = 1"
+        "</script>",
+        ("tab",),
+        "out of document order",
+    ),
+    "tab-no-outline": (
+        "<style>.book-panel input,.book-panel select{outline:none!important}</style>",
+        ("tab",),
+        "no visible focus indicator",
+    ),
+    "tab-outline-always": (
+        "<style>.book-player button{outline:2px solid #333!important}</style>",
+        ("tab",),
+        "no visible focus indicator",
+    ),
+    "tab-slider-inert": (
+        "<script>document.querySelector('.book-panel input[name=alpha]')"
+        ".addEventListener('keydown', e => e.preventDefault())</script>",
+        ("tab",),
+        "its key (ArrowRight) changed nothing",
+    ),
+    "tab-button-inert": (
+        "<script>document.querySelector('.book-player button[data-act=first]')"
+        ".addEventListener('keydown', e => e.preventDefault())</script>",
+        ("tab",),
+        "its key (Enter) changed nothing",
+    ),
+    "touch-covered": (
+        "<style>.book-panel .panel-controls{position:relative}.book-panel .panel-controls::after"
+        "{content:'';position:absolute;inset:0}</style>",
+        ("touch",),
+        "cannot be tapped: the tapped point is under another element",
+    ),
+    "touch-dead-slider": (
+        "<script>document.querySelector('.book-panel input[name=x]').addEventListener("
+        "'touchstart', e => e.preventDefault(), {passive: false})</script>",
+        ("touch",),
+        "a tap changed nothing",
+    ),
+    "touch-dead-button": (
+        "<script>document.querySelector('.book-player button[data-act=next]').addEventListener("
+        "'touchend', e => e.preventDefault(), {passive: false})</script>",
+        ("touch",),
+        "a tap changed nothing",
+    ),
+    "touch-no-controls-on-phone": (
+        "<style>@media (max-width: 640px) {.book-panel .panel-controls,.book-player .anim-buttons,"
+        ".book-player .anim-range{display:none}}</style>",
+        ("touch",),
+        "none of the page's",
+    ),
+}
+
+SELF_TEST_PAGE = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1"><title>{name}</title>
+</head><body><main><h1>{name}</h1><article><p>A page of the self-test, with a
+<a href="#end">link</a> before its panel.</p>{panel}<p>And a player.</p>{player}
+<p id="end">The end.</p></article></main><script>{script}</script>{fault}</body></html>"""
+
+
+def _self_test_parts():
+    """A real panel (the 3-RRR's: three sliders and a select) and a real player."""
+    panel = widgets.parallel_panel().static_html
+    matplotlib.use("Agg")
+    fig, ax = plt.subplots(figsize=(3, 1.5), dpi=60)
+    (dot,) = ax.plot([0], [0], "o")
+    ax.set_xlim(-0.5, 5.5)
+    ax.set_ylim(-0.5, 1.5)
+    anim = Animation(fig, lambda k: dot.set_data([k], [k / 5]), frames=6, alt="A dot moving right")
+    return {
+        "panel": panel,
+        "player": animation_html(anim).data,
+        "script": widgets.front_end_script(),
+    }
+
+
+def _run_check(new_context, path, run):
+    context = new_context("390" in run or run == "touch")
+    try:
+        page = context.new_page()
+        page.goto(path.as_uri(), wait_until="load")
+        page.wait_for_function(
+            "() => [...document.querySelectorAll('.book-panel, div.animation')]"
+            ".every(r => r.dataset.ready === 'true')",
+            timeout=10_000,
+        )
+        if run.startswith("labels"):
+            return labels(page, run.split()[1])[1]
+        if run == "tab":
+            return tab_walk(page)[1]
+        return check_touch(page)[1]
+    finally:
+        context.close()
+
+
+def self_test(new_context):
+    """Every check on the pages of SELF_TESTS; ``new_context(phone)`` opens a browser
+    context cut off from the network, a phone's or the laptop's. Returns (lines, ok)."""
+    parts = _self_test_parts()
+    lines, ok = [], True
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, (fault, runs, want) in SELF_TESTS.items():
+            path = Path(tmp) / f"{name}.html"
+            path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **parts))
+            for run in runs:
+                found = _run_check(new_context, path, run)
+                good = any(want in f for f in found) if want else not found
+                shown = [f for f in found if want and want in f][:1] or found[:2]
+                ok &= good
+                lines.append(
+                    f"self-test {'ok' if good else 'FAIL'}: {name}, {run}: expected"
+                    f" {want or 'no problem'!r}, got {shown or 'no problem'}"
+                )
+    return lines, ok
+
+
+def report_line(desktop, phone):
+    """The report's line on a page's controls: labels seen at both widths, reached by Tab,
+    tapped (``phone`` is 0 when the phone's check stopped)."""
+    phone = phone or {"labelled_390": 0, "tapped": 0, "controls": 0}
+    least = desktop["least_contrast"]
+    icons = desktop["least_icon_contrast"]
+    return (
+        f"controls: {desktop['labelled']} labels seen at 1280 px"
+        + (f" (least contrast {least}:1" if least else "")
+        + (f", icons {icons}:1" if icons else "")
+        + (f", smallest type {desktop['smallest_type_px']:g} px)" if least else "")
+        + f" and {phone['labelled_390']} at 390 px; {desktop['tabbed']} of"
+        f" {desktop['controls']} reached by Tab ({desktop['presses']} presses) and worked by"
+        f" key; {phone['tapped']} of {phone['controls']} tapped on the phone"
+    )
