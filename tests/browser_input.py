@@ -751,6 +751,8 @@ def report_line(desktop, phone):
     """The report's line on a page's controls: labels seen at both widths, reached by Tab,
     tapped (``phone`` is 0 when the phone's check stopped)."""
     phone = phone or {"labelled_390": 0, "tapped": 0, "controls": 0}
+    if not (desktop["controls"] or phone["controls"]):
+        return "controls: none on this page"
     least = desktop["least_contrast"]
     icons = desktop["least_icon_contrast"]
     return (

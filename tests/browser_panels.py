@@ -1,6 +1,8 @@
 """Checks of the static panels that tests/browser.py runs on every page (``check(page)``):
 
-- every control of a panel has a visible label, and its accessible name is that label;
+- every control of a panel has a label with a layout box, and its accessible name is that
+  label (that the label is really seen, and the controls by Tab and by touch: see
+  tests/browser_input.py);
 - in every panel, at sampled states (the first, random ones, each control at its ends),
   moving a control by one step changes the drawing, or the drawing says why not (a visible
   ``.explain`` text on the SVG);
