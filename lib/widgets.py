@@ -193,7 +193,7 @@ def static_panel(kind, controls, title, robot=None, **data):
         f'aria-label="{html.escape(title)}">'
         "<style>.book-panel .panel-control{display:flex;gap:.6em;align-items:center}"
         ".book-panel label{width:7em}.book-panel input[type=range]{width:300px}"
-        ".book-panel svg{touch-action:none;max-width:100%}</style>"
+        ".book-panel svg{touch-action:none;max-width:100%;height:auto}</style>"
         f'<div class="panel-controls">{rows}</div>'
         f'<svg viewBox="0 0 440 400" width="440" height="400" role="img" '
         f'aria-label="{html.escape(title)}"></svg>'
@@ -558,7 +558,9 @@ def scene_panel(controls, scene, title, extent):
     y_min, y_max); ``readout`` the HTML read out beside the drawing. ``scene`` may return a
     third item, lines of text the drawing writes at its foot (its title, or why a control
     changes nothing in that state). A layer that several states share (a world's obstacles)
-    is stored once. Returns the HTML of the panel.
+    is stored once. ``extent`` may also be a function of the controls' values that returns a
+    state's own extent (the front end then fits each drawing to its own). Returns the HTML
+    of the panel.
     """
     for c in controls:
         if c.kind not in ("select", "choice"):
@@ -573,12 +575,15 @@ def scene_panel(controls, scene, title, extent):
                 index[key] = len(layers)
                 layers.append(layer)
             ids.append(index[key])
-        scenes["|".join(str(v) for v in combo)] = {"layers": ids, "readout": readout}
+        key = "|".join(str(v) for v in combo)
+        scenes[key] = {"layers": ids, "readout": readout}
         if lines and lines[0]:
-            scenes["|".join(str(v) for v in combo)]["lines"] = list(lines[0])
-    return static_panel(
-        "scenes", controls, title, layers=layers, scenes=scenes, extent=[float(v) for v in extent]
-    )
+            scenes[key]["lines"] = list(lines[0])
+        if callable(extent):
+            own = extent(**dict(zip((c.name for c in controls), combo, strict=True)))
+            scenes[key]["extent"] = [float(v) for v in own]
+    whole = [float(v) for v in extent] if not callable(extent) else None
+    return static_panel("scenes", controls, title, layers=layers, scenes=scenes, extent=whole)
 
 
 #: the sensing ranges of the panel: the registry's (``bug.SENSING_RANGES``), as menu labels
@@ -690,6 +695,24 @@ def _bug_notes(planner, sensor_range, scene, result):
     return notes
 
 
+#: room about a world's obstacles, start and goal in the static planner panel [world units]
+MARGIN = 0.6
+
+
+def world_extent(scene, margin=MARGIN):
+    """The static planner panel's extent for the world ``scene``: its start, goal and
+    obstacles with ``margin`` about them, and the whole of the largest finite sensing circle
+    of :data:`lib.bug.SENSING_RANGES` about the start (with a tenth of the margin), so that
+    every state of the world is drawn whole and at one scale."""
+    points = np.vstack([scene.start, scene.goal, *scene.obstacles])
+    lo, hi = points.min(axis=0) - margin, points.max(axis=0) + margin
+    finite = [r for r in bug.SENSING_RANGES if np.isfinite(r)]
+    reach = max(finite, default=0.0) + 0.1 * margin
+    lo = np.minimum(lo, np.asarray(scene.start) - reach)
+    hi = np.maximum(hi, np.asarray(scene.start) + reach)
+    return (lo[0], hi[0], lo[1], hi[1])
+
+
 def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"):
     """Menus for the world and the planner and sliders for the sensing range and the step;
     every change re-runs the planner and redraws its path, coloured by mode.
@@ -768,14 +791,10 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
             [title, *_bug_notes(planner, sensor_range, found, result)],
         )
 
-    points = np.vstack(
-        [
-            np.vstack([f.start, f.goal, *f.obstacles])
-            for f in (make() for make in bug.WORLDS.values())
-        ]
-    )
-    lo, hi = points.min(axis=0) - 0.6, points.max(axis=0) + 0.6
     static_html = scene_panel(
-        static, scene, "The planner's path in the chosen world", (lo[0], hi[0], lo[1], hi[1])
+        static,
+        scene,
+        "The planner's path in the chosen world",
+        lambda world, **_: world_extent(bug.WORLDS[world]()),
     )
     return _live(live, draw, static_html)

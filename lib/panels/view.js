@@ -3,6 +3,12 @@
 // page is mounted once the page is parsed (the script is loaded with defer).
 
 const NS = "http://www.w3.org/2000/svg";
+// The SVG is W units wide and shown W px wide (lib.widgets.static_panel; narrower only on a
+// narrow screen), so a unit is a CSS pixel in a 1280 px window: every text is FONT units,
+// the book's smallest figure text (lib.plotting.style.TEXT_PX), its lines LINE apart.
+const W = 440, H = 400, FONT = 13, LINE = 16;
+// a character of the sans-serif font is at most about CHAR of the font size wide on average
+const CHAR = 0.6;
 function mountPanel(root) {
   const DATA = JSON.parse(root.querySelector("script.panel-data").textContent);
   const model = bookModel(DATA);
@@ -34,16 +40,23 @@ function mountPanel(root) {
   }
   return out;
   }
-  function clear() { while (svg.firstChild) svg.removeChild(svg.firstChild); }
+  function clear() {
+  while (svg.firstChild) svg.removeChild(svg.firstChild);
+  setHeight(H);
+  }
+  // the drawing's height in the SVG's units: the explanation's band grows it below H
+  function setHeight(h) {
+  svg.setAttribute("viewBox", `0 0 ${W} ${h}`);
+  svg.setAttribute("height", h);
+  }
   function text(x, y, s, attrs = {}) {
-  const t = el("text", { x, y, "font-size": 12, "font-family": "sans-serif", ...attrs });
+  const t = el("text", { x, y, "font-size": FONT, "font-family": "sans-serif", ...attrs });
   t.textContent = s;
   return t;
   }
 
   // ---------------------------------------------------------------- the arm in 3-D
   const view = { azim: -50 * deg, elev: 25 * deg };
-  const W = 440, H = 400;
   function project(p) {
   const [ca, sa, ce, se] = [Math.cos(view.azim), Math.sin(view.azim), Math.cos(view.elev),
                             Math.sin(view.elev)];
@@ -112,8 +125,8 @@ function mountPanel(root) {
 
 const PALETTE = ["#440154", "#31688e", "#35b779", "#b5de2b"];
 // lines of explanation at the foot of the drawing, on a pale band (class "explain")
-function wrapLine(line, width = 88) {  // greedy, at spaces; later pieces indented
-  const out = [];
+function wrapLine(line, width = Math.floor((W - 8) / (CHAR * FONT))) {  // greedy, at spaces;
+  const out = [];                                                 // later pieces indented
   let rest = line;
   while (rest.length > width) {
     const cut = rest.lastIndexOf(" ", width);
@@ -124,14 +137,18 @@ function wrapLine(line, width = 88) {  // greedy, at spaces; later pieces indent
   out.push(rest);
   return out;
 }
-function explainText(given, colour = "#b00000") {
+// the explanation's lines go in a band below the drawing (the SVG grows by it, as the live
+// figure does), never over it; `rows` reserves room for that many lines at least, so a panel
+// whose every state explains itself keeps one height
+function explainText(given, colour = "#b00000", rows = 0) {
   const lines = given.flatMap(l => wrapLine(l));
+  const n = Math.max(lines.length, rows);
+  if (n) setHeight(H + 6 + LINE * n);
   if (!lines.length) return;
   const g = el("g", { class: "explain" });
-  const top = H - 6 - 12 * lines.length;
-  el("rect", { x: 0, y: top, width: W, height: H - top, fill: "white", opacity: 0.85 }, g);
+  el("rect", { x: 0, y: H, width: W, height: 6 + LINE * n, fill: "white" }, g);
   lines.forEach((line, k) => {
-    const t = el("text", { x: 4, y: top + 12 * (k + 1), "font-size": 9, fill: colour,
+    const t = el("text", { x: 4, y: H + LINE * (k + 1), "font-size": FONT, fill: colour,
                            "font-family": "sans-serif" }, g);
     t.textContent = line;
   });
@@ -216,12 +233,12 @@ function ikPanel(v) {
   if (yr[0] < 0 && yr[1] > 0) {
     el("polyline", { points: pts([map([xr[0], 0]), map([xr[1], 0])]), stroke: "#bbb" });
   }
-  text(box[0] - 4, box[1] + 10, fmt(yr[1], 3), { "text-anchor": "end", "font-size": 10 });
-  text(box[0] - 4, box[1] + box[3], fmt(yr[0], 3), { "text-anchor": "end", "font-size": 10 });
-  text(box[0], box[1] - 4, label, { "font-size": 11 });
+  text(box[0] - 4, box[1] + FONT, fmt(yr[1], 3), { "text-anchor": "end" });
+  text(box[0] - 4, box[1] + box[3], fmt(yr[0], 3), { "text-anchor": "end" });
+  text(box[0], box[1] - 4, label);
   if (xlabel) {
-    text(box[0], box[1] + box[3] + 14, "0", { "font-size": 10 });
-    text(box[0] + box[2], box[1] + box[3] + 14, xlabel, { "font-size": 10, "text-anchor": "end" });
+    text(box[0], box[1] + box[3] + LINE, "0");
+    text(box[0] + box[2], box[1] + box[3] + LINE, xlabel, { "text-anchor": "end" });
   }
   return map;
   }
@@ -309,13 +326,18 @@ function ikPanel(v) {
   }
 
   // ---------------------------------------------------------------- precomputed scenes
+  // the most lines any scene writes: the band below the drawing keeps that height
+  const sceneRows = panel.kind !== "scenes" ? 0 : Math.max(0, ...Object.values(panel.scenes)
+    .map(s => (s.lines || []).flatMap(l => wrapLine(l)).length));
   function scenePanel(v) {
   const key = panel.controls.map(c => String(v[c.name])).join("|");
   const scene = panel.scenes[key];
   clear();
-  const [x0, x1, y0, y1] = panel.extent;
+  // the scene's own extent (its world's), else the panel's, whole and centred in W x H
+  const [x0, x1, y0, y1] = scene.extent || panel.extent;
   const size = Math.min(W / (x1 - x0), H / (y1 - y0));
-  const map = p => [(p[0] - x0) * size, H - (p[1] - y0) * size];
+  const [ox, oy] = [(W - (x1 - x0) * size) / 2, (H - (y1 - y0) * size) / 2];
+  const map = p => [ox + (p[0] - x0) * size, H - oy - (p[1] - y0) * size];
   for (const id of scene.layers) {
     for (const s of panel.layers[id]) {
       const style = { fill: s.fill || "none", stroke: s.stroke || "none",
@@ -329,7 +351,7 @@ function ikPanel(v) {
       }
     }
   }
-  explainText(scene.lines || [], "#333");
+  explainText(scene.lines || [], "#333", sceneRows);
   readout.innerHTML = scene.readout;
   }
 
