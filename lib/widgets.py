@@ -229,7 +229,7 @@ def explain(fig, lines, *, colour="#b00000"):
     width, height = fig.get_size_inches()
     # the book's text size for this figure (lib.plotting.style), wrapped to the figure's
     # width (a character is about 0.6 of the size wide), a line and a quarter a line
-    size = plt.rcParams["font.size"]
+    size = plotting.style.fontsize(width, fig.dpi)
     chars = max(20, int(0.98 * width * 72 / (0.6 * size)))
     lines = [
         piece
@@ -283,9 +283,7 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
         p = lynxmotion.position(q)
         psi = np.degrees(lynxmotion.pitch(q))
         fig, _ = plotting.arm_figure(q, figsize=(5.0, 4.6))
-        fig.suptitle(
-            f"p = ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m,  pitch = {psi:.0f} deg", fontsize=10
-        )
+        fig.suptitle(f"p = ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m,  pitch = {psi:.0f} deg")
         return fig
 
     return _panel(
@@ -400,7 +398,7 @@ def ik_figure(position, pitch_deg, *, pitch_step=5, figsize=(5.0, 4.6)):
     else:  # configurations_figure wants at least one configuration
         fig = plt.figure(figsize=figsize)
         ax = plotting.setup_arm_axes(fig.add_subplot(projection="3d"))
-        ax.set_title(title, fontsize=10)
+        ax.set_title(title)
     ax.scatter(*position, color="tab:red", marker="x", s=60)
     # the pitch is measured in each family's own facing: facing the target (dark) and
     # reaching back over the base (pale) approach it from mirrored sides
@@ -695,6 +693,11 @@ def _bug_notes(planner, sensor_range, scene, result):
     return notes
 
 
+#: the live planner panel's figure [in]: the column's width (lib.plotting.style.COLUMN_PX),
+#: the room left and right of the world (the tick labels; the legend), below and above it
+#: (the tick labels; the title), and the least and most height of the world's axes
+LIVE_BUG_WIDTH, LIVE_BUG_SIDES, LIVE_BUG_ENDS = 6.7, (0.55, 2.45), (0.32, 0.4)
+LIVE_BUG_MIN_HEIGHT, LIVE_BUG_MAX_HEIGHT = 1.6, 4.0
 #: room about a world's obstacles, start and goal in the static planner panel [world units]
 MARGIN = 0.6
 
@@ -740,11 +743,26 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
 
     def draw(world, planner, sensor_range, step):
         scene, result = _run(world, planner, sensor_range, step)
-        fig, ax = plt.subplots(figsize=(5.4, 4.2))
+        # the column's width: the world on the left, at the static panel's extent (the
+        # sensing circle of every range whole) and as high as its aspect asks, and its
+        # legend in the room on the right
+        x0, x1, y0, y1 = world_extent(scene)
+        width, (left, right), (below, above) = LIVE_BUG_WIDTH, LIVE_BUG_SIDES, LIVE_BUG_ENDS
+        high = min((width - left - right) * (y1 - y0) / (x1 - x0), LIVE_BUG_MAX_HEIGHT)
+        high = max(high, LIVE_BUG_MIN_HEIGHT)
+        fig, ax = plt.subplots(figsize=(width, high + below + above))
+        fig.subplots_adjust(
+            left=left / width,
+            right=1 - right / width,
+            bottom=below / (high + below + above),
+            top=1 - above / (high + below + above),
+        )
         plotting.draw_world(ax, scene, safety=0.1)
+        ax.set(xlim=(x0, x1), ylim=(y0, y1))
+        ax.set_anchor("W")
         plotting.draw_path(ax, result)
-        plotting.mode_legend(ax, loc="lower right")
-        ax.set_title(_title(planner, result), fontsize=10)
+        plotting.mode_legend(ax, loc="beside")
+        ax.set_title(_title(planner, result))
         if planner == "Tangent Bug" and 0 < float(sensor_range) < np.inf:
             t = np.linspace(0, 2 * np.pi, 121)
             ax.plot(

@@ -174,6 +174,22 @@ def plotted_points(ax, step=2.0):
     return pts[inside]
 
 
+def under_legends(texts, legends):
+    """Texts outside a legend (tick labels, titles, notes) that its box covers."""
+    found = []
+    for legend, box in legends:
+        own = {id(t) for t in legend.get_texts()} | {id(legend.get_title())}
+        for text, b in texts:
+            if id(text) in own:
+                continue
+            if (
+                min(box.x1, b.x1) - max(box.x0, b.x0) > TOLERANCE_PX
+                and min(box.y1, b.y1) - max(box.y0, b.y0) > TOLERANCE_PX
+            ):
+                found.append(text.get_text())
+    return found
+
+
 def legend_shares(fig, legends):
     """For each legend, the share of the plotted points of its axis (of every axis, for a
     figure's legend) that lie under its box."""
@@ -207,6 +223,7 @@ def check(fig, animated=False):
     return {
         "overlaps": overlaps(texts),
         "over panels": over_panels(fig, texts),
+        "under legends": under_legends(texts, legends),
         "cut off": cut_off(fig, texts) if animated else [],
         "small": small,
         "legends": covering,
@@ -532,11 +549,65 @@ def test_figure_is_readable_at_the_column_width(case, seed):
         plt.close("all")
     assert not found["overlaps"], f"texts overlap: {found['overlaps']}"
     assert not found["over panels"], f"texts over another panel: {found['over panels']}"
+    assert not found["under legends"], f"a legend covers texts: {found['under legends']}"
     assert not found["cut off"], f"texts over the frame's edge: {found['cut off']}"
     assert not found["small"], (
         f"texts under {style.FOOTNOTE_PX} px at the column's {style.COLUMN_PX} px: {found['small']}"
     )
     assert not found["legends"], f"a legend covers shares {found['legends']} of the data"
+
+
+# ---------------------------------------------------------------------------------------------
+# The panels' live figures, in states their controls reach
+
+LIVE_PANELS = {
+    "arm": lambda: widgets.arm_panel(),
+    "ik": lambda: widgets.ik_panel(),
+    "blend": lambda: widgets.blend_panel(),
+    "parallel": lambda: widgets.parallel_panel(),
+    "bug": None,  # the session's bug_panel (conftest), its runs shared
+}
+RANDOM_LIVE_STATES = {"arm": 6, "ik": 8, "blend": 6, "parallel": 8, "bug": 4}
+
+
+def _control_values(control):
+    """A control's every option, or a slider's every value on its grid."""
+    if control.kind in ("select", "choice"):
+        return list(control.options)
+    n = round((control.hi - control.lo) / control.step)
+    return [round(control.lo + k * control.step, 10) for k in range(n + 1)]
+
+
+def live_states(panel, rng, n):
+    """The panel's first state, each control at each option or at its ends (the others at
+    their first values), and ``n`` states drawn at random on the controls' grids."""
+    first = {c.name: c.value for c in panel.controls}
+    states = [first]
+    for c in panel.controls:
+        values = _control_values(c)
+        ends = values if c.kind in ("select", "choice") else [values[0], values[-1]]
+        states += [{**first, c.name: v} for v in ends if v != first[c.name]]
+    for _ in range(n):
+        states.append(
+            {c.name: (vs := _control_values(c))[rng.integers(len(vs))] for c in panel.controls}
+        )
+    return states
+
+
+@pytest.mark.parametrize("name", sorted(LIVE_PANELS))
+def test_live_panel_figure_is_readable_in_every_state_sampled(name, bug_panel):
+    panel = bug_panel if name == "bug" else LIVE_PANELS[name]()
+    plt.close("all")
+    rng = np.random.default_rng(3)
+    problems = []
+    for state in live_states(panel, rng, RANDOM_LIVE_STATES[name]):
+        fig = panel.draw(**state)
+        found = check(fig)
+        plt.close("all")
+        wrong = {k: v for k, v in found.items() if k not in ("texts", "width") and v}
+        if wrong:
+            problems.append((state, wrong))
+    assert not problems, f"{len(problems)} states: {problems[:3]}"
 
 
 def main(out):

@@ -115,3 +115,47 @@ def test_the_planner_panel_thins_a_path_only_where_no_pixel_shows_it():
     # each stretch starts where the one before ends, as the path does at a mode switch
     for before, after in zip(lines, lines[1:], strict=False):
         assert before[-1] == after[0]
+
+
+def _text_sizes(fig):
+    from matplotlib.text import Text
+
+    fig.canvas.draw()
+    return {
+        t.get_text(): t.get_fontsize()
+        for t in fig.findobj(Text)
+        if t.get_visible() and t.get_text().strip()
+    }
+
+
+@pytest.mark.parametrize("name", ["arm", "ik", "blend", "parallel", "bug"])
+def test_every_text_of_a_live_figure_takes_its_size_from_the_book_s_style(name, bug_panel):
+    """Scale the style's text size: every text of the panel's live figure scales with it,
+    none keeps a size of its own (the title, a note, the legend, the ticks)."""
+    from unittest import mock
+
+    from lib.plotting import style
+
+    panel = {
+        "arm": lambda: widgets.arm_panel(),
+        "ik": lambda: widgets.ik_panel(target=(0.3, 0.0, 0.4), pitch_deg=0),
+        "blend": lambda: widgets.blend_panel(),
+        "parallel": lambda: widgets.parallel_panel(),
+        "bug": lambda: bug_panel,
+    }[name]()
+    plt.close("all")
+    states = [{c.name: c.value for c in panel.controls}]
+    if name == "parallel":  # and out of reach, where it explains why
+        states.append({**states[0], "x": 0})
+    fontsize, factor = style.fontsize, 1.5
+    for state in states:
+        plain = _text_sizes(panel.draw(**state))
+        with mock.patch.object(style, "fontsize", lambda *a, **k: factor * fontsize(*a, **k)):
+            scaled = _text_sizes(panel.draw(**state))
+        plt.close("all")
+        shared = plain.keys() & scaled.keys()
+        assert len(shared) >= 5, (plain, scaled)
+        wrong = {
+            t: (plain[t], scaled[t]) for t in shared if abs(scaled[t] / plain[t] - factor) > 1e-6
+        }
+        assert not wrong, wrong

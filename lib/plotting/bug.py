@@ -18,6 +18,7 @@ CAUSE_MARKERS = {
 }
 OBSTACLE_COLOUR = "0.6"
 SHORTEST_COLOUR = "tab:green"
+LEGEND_PAD = 0.08  # the constrained layout's padding about a legend outside the panels [in]
 
 
 def draw_world(ax, world, *, safety=None, mline=True, margin=0.6):
@@ -144,12 +145,9 @@ def draw_shortest(ax, shortest, *, lw=1.2):
     return line
 
 
-def mode_legend(ax, *, shortest=False, loc="lower left", **kwargs):
-    """A legend for the mode colours and the switch markers by cause, outside the panels so
-    that it covers no path: a legend of ``ax``'s figure, in its corner ``loc`` ("lower left",
-    "upper right", ...: below or above the panels, at that side), in as many columns as the
-    figure's width holds. Other keywords go to ``Figure.legend``. The figure takes the
-    constrained layout when it has none, which makes room for the legend; returns it."""
+def _mode_handles(*, shortest=False):
+    """The legend's entries: the mode colours, the switch markers by cause and, with
+    ``shortest``, the shortest safe path."""
     from matplotlib.lines import Line2D
 
     handles = [Line2D([], [], color=c, lw=2, label=m) for m, c in MODE_COLOURS.items()]
@@ -159,9 +157,32 @@ def mode_legend(ax, *, shortest=False, loc="lower left", **kwargs):
     ]
     if shortest:
         handles.append(Line2D([], [], color=SHORTEST_COLOUR, lw=1.2, label="shortest safe path"))
+    return handles
+
+
+def mode_legend(ax, *, shortest=False, loc="lower left", **kwargs):
+    """A legend for the mode colours and the switch markers by cause, outside the panels so
+    that it covers no path: a legend of ``ax``'s figure, in its corner ``loc`` ("lower left",
+    "upper right", ...: below or above the panels, at that side), in as many columns as the
+    figure's width holds. Other keywords go to ``Figure.legend``. The figure takes the
+    constrained layout when it has none, which makes room for the legend; returns it.
+
+    With ``loc="beside"`` it is instead ``ax``'s own legend, in one column to the right of
+    its box, its top at the box's top, for a figure that leaves room there itself (no layout
+    engine: the live planner panel, whose explanation moves the axes)."""
+    handles = _mode_handles(shortest=shortest)
+    if loc == "beside":
+        return ax.legend(
+            handles=handles, loc="upper left", bbox_to_anchor=(1.03, 1.0), borderaxespad=0.0
+        )
     fig = ax.get_figure(root=True)
     if fig.get_layout_engine() is None:
         fig.set_layout_engine("constrained")
+    # the layout's padding about the legend: its default (0.04 in) lets the legend's frame
+    # touch the titles of the panels next to it
+    engine = fig.get_layout_engine()
+    if "h_pad" in engine.get():
+        engine.set(h_pad=max(engine.get()["h_pad"], LEGEND_PAD))
     # a column is about 18 characters of the legend's text wide, plus its handle
     column = 13 * plt.rcParams["font.size"] / 72 + 0.6
     kwargs.setdefault("ncols", max(1, min(len(handles), int(fig.get_figwidth() / column))))
