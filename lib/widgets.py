@@ -229,7 +229,7 @@ def explain(fig, lines, *, colour="#b00000"):
     width, height = fig.get_size_inches()
     # the book's text size for this figure (lib.plotting.style), wrapped to the figure's
     # width (a character is about 0.6 of the size wide), a line and a quarter a line
-    size = plotting.style.fontsize(width, fig.dpi)
+    size = plotting.style.fontsize(width, fig.dpi, phone_px=plotting.style.PHONE_TEXT_PX)
     chars = max(20, int(0.98 * width * 72 / (0.6 * size)))
     lines = [
         piece
@@ -448,8 +448,9 @@ def blend_panel(distance=0.0707, u=0.1, r=3.0):
             prof.qdd,
             units="m",
             title=f"one segment of {distance:.4f} m: T = {prof.t[-1]:.2f} s",
+            # made at its size, so that its text is sized for it (lib.plotting.style)
+            figsize=(7.0, 6.5),
         )
-        fig.set_size_inches(7.0, 5.0)
         return fig
 
     return _panel(
@@ -696,7 +697,7 @@ def _bug_notes(planner, sensor_range, scene, result):
 #: the live planner panel's figure [in]: the column's width (lib.plotting.style.COLUMN_PX),
 #: the room left and right of the world (the tick labels; the legend), below and above it
 #: (the tick labels; the title), and the least and most height of the world's axes
-LIVE_BUG_WIDTH, LIVE_BUG_SIDES, LIVE_BUG_ENDS = 6.7, (0.55, 2.45), (0.32, 0.4)
+LIVE_BUG_WIDTH, LIVE_BUG_SIDES, LIVE_BUG_ENDS = 6.7, (0.6, 2.9), (0.36, 0.45)
 LIVE_BUG_MIN_HEIGHT, LIVE_BUG_MAX_HEIGHT = 1.6, 4.0
 #: room about a world's obstacles, start and goal in the static planner panel [world units]
 MARGIN = 0.6

@@ -119,9 +119,10 @@ def cut_off(fig, texts):
     ]
 
 
-def displayed_px(text, fig, width_px):
-    """The size of ``text`` on the page, in CSS pixels, once the image fits the column."""
-    return text.get_fontsize() * fig.dpi / 72 * min(1.0, style.COLUMN_PX / width_px)
+def displayed_px(text, fig, width_px, column_px=style.COLUMN_PX):
+    """The size of ``text`` on the page, in CSS pixels, once the image fits the column
+    (``column_px``: a 1280 px window's, or a phone's)."""
+    return text.get_fontsize() * fig.dpi / 72 * min(1.0, column_px / width_px)
 
 
 def _along(xy, step):
@@ -219,6 +220,11 @@ def check(fig, animated=False):
         for t, _ in texts
         if (px := displayed_px(t, fig, width)) < style.FOOTNOTE_PX - 1e-9
     ]
+    on_phone = [
+        (t.get_text(), round(px, 1))
+        for t, _ in texts
+        if (px := displayed_px(t, fig, width, style.PHONE_COLUMN_PX)) < style.PHONE_PX - 1e-9
+    ]
     covering = [s for s in legend_shares(fig, legends) if s > LEGEND_SHARE]
     return {
         "overlaps": overlaps(texts),
@@ -226,6 +232,7 @@ def check(fig, animated=False):
         "under legends": under_legends(texts, legends),
         "cut off": cut_off(fig, texts) if animated else [],
         "small": small,
+        "small on a phone": on_phone,
         "legends": covering,
         "texts": len(texts),
         "width": width,
@@ -385,7 +392,8 @@ def bug_paths(seed):
 
 
 def bug_panels(seed):
-    """Two runs side by side, the legend in the first panel, as chapter 5 draws them."""
+    """Two runs side by side, the legend above the first panel, titled in two lines, as
+    chapter 5 draws them."""
     world = _world(seed)
     short = bug.shortest_path(world.obstacles, world.start, world.goal)
     fig, axes = plt.subplots(1, 2, figsize=(10.0, 3.8), layout="constrained")
@@ -394,7 +402,7 @@ def bug_panels(seed):
         plotting.draw_world(ax, world, safety=0.1, mline=name == "Bug2")
         plotting.draw_shortest(ax, short)
         plotting.draw_path(ax, run)
-        ax.set_title(f"{name}: {run.length / short.length:.4f} times the shortest")
+        ax.set_title(f"{name} (R = 1),\n{run.length / short.length:.4f} times the shortest")
     plotting.mode_legend(axes[0], loc="upper left", shortest=True)
     return fig
 
@@ -530,6 +538,9 @@ CASES = {
     "the IK panel (widgets.ik_figure)": (ik_panel, False, set()),
 }
 NOT_DRAWING = {"Animation", "animation_html"}  # the player: it shows what the others draw
+#: figures whose text a phone still shows under ``style.PHONE_PX``: a flowchart's width grows
+#: with its font (its boxes hold the wrapped text), so a larger font does not help
+SMALL_ON_A_PHONE = {"flowchart_figure"}
 
 
 def test_every_drawing_function_of_lib_is_drawn_here():

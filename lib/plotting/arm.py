@@ -315,33 +315,37 @@ def _arm_plane(points, q1):
     return rho, points[:, 2]
 
 
-def workspace_figure(points, q, *, figsize=(10.0, 4.0), s=0.3):
+def workspace_figure(points, q, *, figsize=(6.7, 7.0), s=0.3):
     """The sampled workspace: 3-D scatter, top view (x-y) and side section in the arm plane.
 
     ``points`` (N, 3) [m] are the tool positions of the configurations ``q`` (N, 5) [rad]; the
     section plots every point in its own arm plane (distance from the base axis along
     ``(cos q1, sin q1)`` against height). The 3-D view and the top view are coloured by q1,
-    with their colour key under the top view.
+    with their colour key under the top view. The 3-D view and the top view share the first
+    row, the section the second: in one row of three, a phone shows their text at a few
+    pixels.
     """
     fig = plt.figure(figsize=figsize, layout="constrained")
     # an empty column after the 3-D view: the constrained layout does not see how far the
     # box's z label reaches to the right, toward the top view
-    grid = fig.add_gridspec(1, 4, width_ratios=(1.2, 0.12, 1.0, 1.0))
+    grid = fig.add_gridspec(2, 3, width_ratios=(1.0, 0.08, 1.0), height_ratios=(1.0, 0.85))
     q1 = np.degrees(q[:, 0])
     z_min = min(0.0, points[:, 2].min())
-    ax3 = setup_arm_axes(fig.add_subplot(grid[0], projection="3d"), z_min=z_min, elev=30, azim=-50)
+    ax3 = setup_arm_axes(
+        fig.add_subplot(grid[0, 0], projection="3d"), z_min=z_min, elev=30, azim=-50
+    )
     ax3.scatter(*points[::2].T, c=q1[::2], s=1.0, cmap="coolwarm", alpha=0.5, linewidths=0)
     ax3.set_title("3-D view")
-    ax_top = fig.add_subplot(grid[2])
+    ax_top = fig.add_subplot(grid[0, 2])
     sc = ax_top.scatter(points[:, 0], points[:, 1], c=q1, s=s, cmap="coolwarm", linewidths=0)
     ax_top.set(aspect="equal", xlabel="x [m]", ylabel="y [m]", title="top view")
-    ax_side = fig.add_subplot(grid[3])
+    ax_side = fig.add_subplot(grid[1, :])
     rho, z = _arm_plane(points, q[:, 0])
     ax_side.scatter(rho, z, s=s, c="k", alpha=0.3, linewidths=0)
     ax_side.plot([0, 0], [0, lynxmotion.D1], color=ARM_COLOUR, lw=4)
     ax_side.set(
         aspect="equal",
-        xlabel="in the arm plane, from\nthe base axis [m]",
+        xlabel="in the arm plane, from the base axis [m]",
         ylabel="z [m]",
         title="section in the arm plane",
     )
@@ -439,14 +443,16 @@ def count_maps_figure(maps, *, figsize=None):
     return fig, axes
 
 
-def profiles_figure(t, q, qd, qdd, *, via_times=(), labels=None, title=None, units="deg"):
+def profiles_figure(
+    t, q, qd, qdd, *, via_times=(), labels=None, title=None, units="deg", figsize=(8.0, 6.5)
+):
     """Position, velocity and acceleration against time, one line per column, stacked.
 
     ``q``, ``qd``, ``qdd`` are (M, n) in radians (shown in degrees when ``units="deg"``) or
     any unit (``units`` is then its name); dotted lines mark ``via_times``.
     """
     scale = np.degrees(1.0) if units == "deg" else 1.0
-    fig, axes = plt.subplots(3, 1, figsize=(8.0, 6.5), sharex=True, layout="constrained")
+    fig, axes = plt.subplots(3, 1, figsize=figsize, sharex=True, layout="constrained")
     names = [f"position [{units}]", f"velocity [{units}/s]", f"acceleration [{units}/s²]"]
     for ax, values, name in zip(axes, (q, qd, qdd), names, strict=True):
         lines = ax.plot(t, np.asarray(values) * scale)

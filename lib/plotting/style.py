@@ -15,6 +15,13 @@ dpi). :func:`fontsize` inverts it. The smallest text the style sets is ``TEXT_PX
 above ``FOOTNOTE_PX`` (the page's footnotes, the least a reader should have to read), since
 what sticks out of the axes widens the trimmed image a little.
 
+A phone shrinks every image wider than ``PHONE_COLUMN_PX`` again: a figure as wide as the
+laptop's column shows its 13 px text at 6.6 px there. So the style also keeps the text at
+``PHONE_TEXT_PX`` or more on the phone (half a pixel above ``PHONE_PX``, the least there),
+which for a figure wider than about 5.2 in means a larger font than ``TEXT_PX`` asks: about
+16 px in the laptop's column. What a phone still cannot show is a figure of many panels side
+by side: those stack their panels (:func:`lib.plotting.workspace_figure`).
+
 How it applies: importing :mod:`lib.plotting` updates matplotlib's ``rcParams`` with
 :data:`RC`, once. ``RC`` registers :func:`fit_fonts` as a ``figure.hooks`` entry, which
 pyplot calls on every figure it creates, lib's and the notebooks' own ``plt.subplots``
@@ -25,6 +32,8 @@ to an older figure after a newer one was made takes the newer one's size.
 
 >>> round(fontsize(6.0), 2), round(fontsize(10.0), 2)  # points: narrow, and wider than the column
 (9.36, 13.93)
+>>> round(fontsize(4.0, phone_px=PHONE_TEXT_PX), 2), round(fontsize(10.0, phone_px=8.5), 2)
+(9.36, 17.89)
 """
 
 import matplotlib
@@ -33,6 +42,8 @@ COLUMN_PX = 672  # a cell output's width in a 1280 px window [px]
 PHONE_COLUMN_PX = 342  # and in a 390 px one [px]
 FOOTNOTE_PX = 12  # the smallest text a reader should have to read [px]
 TEXT_PX = 13  # the smallest text the style sets [px]
+PHONE_PX = 8  # the smallest text a reader should have to read on a phone [px]
+PHONE_TEXT_PX = 8.5  # and the smallest the style sets there [px]
 DPI = 100  # the inline backend's figure dpi
 
 #: The book's colours, in matplotlib's tab10 order: every subject takes its colours from here
@@ -51,25 +62,30 @@ COLOURS = (
 )
 
 
-def fontsize(width_in, dpi=DPI, *, px=TEXT_PX, column_px=COLUMN_PX):
+def fontsize(width_in, dpi=DPI, *, px=TEXT_PX, column_px=COLUMN_PX, phone_px=None):
     """The font size [pt] that shows at ``px`` CSS pixels on the page in a figure ``width_in``
-    inches wide, saved at ``dpi``, once the image is scaled to fit ``column_px``."""
+    inches wide, saved at ``dpi``, once the image is scaled to fit ``column_px``; with
+    ``phone_px``, at least that on a phone too (scaled to fit ``PHONE_COLUMN_PX``)."""
     if not width_in > 0 or not dpi > 0:
         raise ValueError(f"width_in and dpi must be positive, got {width_in!r} and {dpi!r}")
-    return px * 72.0 / min(dpi, column_px / width_in)
+    size = px * 72.0 / min(dpi, column_px / width_in)
+    if phone_px is not None:
+        size = max(size, phone_px * 72.0 / min(dpi, PHONE_COLUMN_PX / width_in))
+    return size
 
 
 def fit_fonts(fig):
-    """Set ``font.size`` for the figure ``fig``'s width (a ``figure.hooks`` entry of :data:`RC`,
-    called by pyplot on every new figure)."""
-    matplotlib.rcParams["font.size"] = fontsize(fig.get_figwidth(), fig.dpi)
+    """Set ``font.size`` for the figure ``fig``'s width, on the laptop's column and the
+    phone's (a ``figure.hooks`` entry of :data:`RC`, called by pyplot on every new figure)."""
+    matplotlib.rcParams["font.size"] = fontsize(fig.get_figwidth(), fig.dpi, phone_px=PHONE_TEXT_PX)
 
 
 RC = {
     "figure.dpi": DPI,
     "savefig.dpi": "figure",
     "figure.hooks": ["lib.plotting.style:fit_fonts"],
-    "font.size": fontsize(6.4),  # a figure of matplotlib's default width, 6.4 in
+    # a figure of matplotlib's default width, 6.4 in
+    "font.size": fontsize(6.4, phone_px=PHONE_TEXT_PX),
     "axes.titlesize": "large",
     "axes.labelsize": "medium",
     "xtick.labelsize": "medium",
