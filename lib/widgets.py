@@ -278,6 +278,7 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
     page, dragging the drawing turns the view.
     """
 
+    @plotting.style.for_phone
     def draw(**q_deg):
         q = np.radians([q_deg[f"q{i + 1}"] for i in range(lynxmotion.N_JOINTS)])
         p = lynxmotion.position(q)
@@ -313,6 +314,7 @@ def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
         Control("pitch", "pitch [deg]", pitch_deg, -180, 180, 5),
     ]
 
+    @plotting.style.for_phone
     def draw(x, y, z, pitch):
         return ik_figure([x, y, z], pitch, pitch_step=controls[3].step)
 
@@ -376,6 +378,7 @@ def _arm_plane(position):
     return np.array([np.cos(q1), np.sin(q1), 0.0])
 
 
+@plotting.style.for_phone
 def ik_figure(position, pitch_deg, *, pitch_step=5, figsize=(5.0, 4.6)):
     """The IK panel's picture: every solution (dashed and pale outside the joint limits),
     the target with its commanded approach (an arrow of length d5 from the facing family's
@@ -439,6 +442,7 @@ def blend_panel(distance=0.0707, u=0.1, r=3.0):
         Control("r", "r = t2/t1", r, 1.0, 10.0, 0.5, digits=1),
     ]
 
+    @plotting.style.for_phone
     def draw(u, r):
         prof = trajectory.blend_profile(distance, u, r)
         fig, _ = plotting.profiles_figure(
@@ -505,6 +509,7 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
         ),
     ]
 
+    @plotting.style.for_phone
     def draw(x, y, alpha, mode):
         fig, ax = plt.subplots(figsize=(5.0, 4.6))
         pose = (float(x), float(y), np.radians(alpha))
@@ -742,6 +747,7 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
     near = min(STATIC_STEPS, key=lambda s: abs(float(s) - step))
     static = menus + [live[2], Control("step", "step", near, kind="choice", options=STATIC_STEPS)]
 
+    @plotting.style.for_phone
     def draw(world, planner, sensor_range, step):
         scene, result = _run(world, planner, sensor_range, step)
         # the column's width: the world on the left, at the static panel's extent (the

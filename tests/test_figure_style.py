@@ -538,9 +538,17 @@ CASES = {
     "the IK panel (widgets.ik_figure)": (ik_panel, False, set()),
 }
 NOT_DRAWING = {"Animation", "animation_html"}  # the player: it shows what the others draw
-#: figures whose text a phone still shows under ``style.PHONE_PX``: a flowchart's width grows
-#: with its font (its boxes hold the wrapped text), so a larger font does not help
-SMALL_ON_A_PHONE = {"flowchart_figure"}
+#: figures made for the phone too (``style.for_phone``: one panel, or panels stacked), whose
+#: text must show at ``style.PHONE_PX`` or more on a phone's column as well; the others
+#: (several panels side by side, the flowchart) are shown smaller there
+FOR_PHONE = {
+    "arm_figure",
+    "configurations_figure",
+    "workspace_figure",
+    "profiles_figure",
+    "paths_figure",
+    "the IK panel (widgets.ik_figure)",
+}
 
 
 def test_every_drawing_function_of_lib_is_drawn_here():

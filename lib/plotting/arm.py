@@ -18,6 +18,7 @@ from matplotlib.ticker import MaxNLocator
 
 from lib import lynxmotion
 from lib.plotting.player import Animation
+from lib.plotting.style import for_phone
 
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
 ARM_COLOUR = "0.25"
@@ -182,6 +183,7 @@ def update_arm(artists, q):
     return artists
 
 
+@for_phone
 def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), **view):
     """A figure of the arm at ``q`` (5,) [rad], frames drawn; returns ``(fig, ax)``."""
     fig = plt.figure(figsize=figsize)
@@ -192,6 +194,7 @@ def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), **view):
     return fig, ax
 
 
+@for_phone
 def configurations_figure(
     qs, labels, *, faded=None, label_at="tool", figsize=(6.0, 5.0), title=None, **view
 ):
@@ -315,6 +318,7 @@ def _arm_plane(points, q1):
     return rho, points[:, 2]
 
 
+@for_phone
 def workspace_figure(points, q, *, figsize=(6.7, 7.0), s=0.3):
     """The sampled workspace: 3-D scatter, top view (x-y) and side section in the arm plane.
 
@@ -443,6 +447,7 @@ def count_maps_figure(maps, *, figsize=None):
     return fig, axes
 
 
+@for_phone
 def profiles_figure(
     t, q, qd, qdd, *, via_times=(), labels=None, title=None, units="deg", figsize=(8.0, 6.5)
 ):
@@ -469,6 +474,7 @@ def profiles_figure(
     return fig, axes
 
 
+@for_phone
 def paths_figure(paths, corners, *, spheres=(), figsize=(6.5, 5.5), **view):
     """Gripper paths in 3-D: ``paths`` maps a label to an (M, 3) array; ``corners`` (K, 3)
     are marked and joined by dashed straight lines."""

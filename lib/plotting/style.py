@@ -16,11 +16,12 @@ above ``FOOTNOTE_PX`` (the page's footnotes, the least a reader should have to r
 what sticks out of the axes widens the trimmed image a little.
 
 A phone shrinks every image wider than ``PHONE_COLUMN_PX`` again: a figure as wide as the
-laptop's column shows its 13 px text at 6.6 px there. So the style also keeps the text at
-``PHONE_TEXT_PX`` or more on the phone (half a pixel above ``PHONE_PX``, the least there),
-which for a figure wider than about 5.2 in means a larger font than ``TEXT_PX`` asks: about
-16 px in the laptop's column. What a phone still cannot show is a figure of many panels side
-by side: those stack their panels (:func:`lib.plotting.workspace_figure`).
+laptop's column shows its 13 px text at 6.6 px there. A figure made inside :func:`for_phone`
+(lib's figures of one panel or of panels stacked, and the panels' live figures) keeps its
+text at ``PHONE_TEXT_PX`` or more on the phone too (half a pixel above ``PHONE_PX``, the
+least there), which for a figure wider than about 5.2 in means a larger font than
+``TEXT_PX`` asks: about 16 px in the laptop's column. A figure of several panels side by
+side is left at ``TEXT_PX``: at 16 px its text would crowd its panels on the laptop.
 
 How it applies: importing :mod:`lib.plotting` updates matplotlib's ``rcParams`` with
 :data:`RC`, once. ``RC`` registers :func:`fit_fonts` as a ``figure.hooks`` entry, which
@@ -35,6 +36,9 @@ to an older figure after a newer one was made takes the newer one's size.
 >>> round(fontsize(4.0, phone_px=PHONE_TEXT_PX), 2), round(fontsize(10.0, phone_px=8.5), 2)
 (9.36, 17.89)
 """
+
+import contextlib
+import functools
 
 import matplotlib
 
@@ -74,18 +78,44 @@ def fontsize(width_in, dpi=DPI, *, px=TEXT_PX, column_px=COLUMN_PX, phone_px=Non
     return size
 
 
+_PHONE = [False]  # inside for_phone
+
+
+@contextlib.contextmanager
+def phone_text():
+    """Figures made inside keep their text at ``PHONE_TEXT_PX`` on a phone as well."""
+    before, _PHONE[0] = _PHONE[0], True
+    try:
+        yield
+    finally:
+        _PHONE[0] = before
+
+
+def for_phone(function):
+    """Decorate a function that makes a figure: the figure's text shows at ``PHONE_TEXT_PX``
+    or more on a phone as well (:func:`phone_text`)."""
+
+    @functools.wraps(function)
+    def made_for_phone(*args, **kwargs):
+        with phone_text():
+            return function(*args, **kwargs)
+
+    return made_for_phone
+
+
 def fit_fonts(fig):
-    """Set ``font.size`` for the figure ``fig``'s width, on the laptop's column and the
-    phone's (a ``figure.hooks`` entry of :data:`RC`, called by pyplot on every new figure)."""
-    matplotlib.rcParams["font.size"] = fontsize(fig.get_figwidth(), fig.dpi, phone_px=PHONE_TEXT_PX)
+    """Set ``font.size`` for the figure ``fig``'s width, on the laptop's column (and the
+    phone's, inside :func:`phone_text`): a ``figure.hooks`` entry of :data:`RC`, called by
+    pyplot on every new figure."""
+    phone = PHONE_TEXT_PX if _PHONE[0] else None
+    matplotlib.rcParams["font.size"] = fontsize(fig.get_figwidth(), fig.dpi, phone_px=phone)
 
 
 RC = {
     "figure.dpi": DPI,
     "savefig.dpi": "figure",
     "figure.hooks": ["lib.plotting.style:fit_fonts"],
-    # a figure of matplotlib's default width, 6.4 in
-    "font.size": fontsize(6.4, phone_px=PHONE_TEXT_PX),
+    "font.size": fontsize(6.4),  # a figure of matplotlib's default width, 6.4 in
     "axes.titlesize": "large",
     "axes.labelsize": "medium",
     "xtick.labelsize": "medium",
