@@ -122,11 +122,12 @@ PLOTTING_ROOMS = {
         "mpl_toolkits",
         "lib.lynxmotion",
         "lib.plotting.player",
+        "lib.plotting.style",
     },
     "plotting/parallel": {"numpy", "matplotlib", "lib.parallel", "lib.plotting.player"},
     "plotting/bug": {"numpy", "matplotlib", "lib.bug", "lib.plotting.player"},
     "plotting/flowchart": {"textwrap", "numpy", "matplotlib", "lib.plotting.style"},
-    "plotting/style": {"matplotlib"},
+    "plotting/style": {"contextlib", "functools", "matplotlib"},
 }
 
 
