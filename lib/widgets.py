@@ -193,7 +193,7 @@ def static_panel(kind, controls, title, robot=None, **data):
         f'aria-label="{html.escape(title)}">'
         "<style>.book-panel .panel-control{display:flex;gap:.6em;align-items:center}"
         ".book-panel label{width:7em}.book-panel input[type=range]{width:300px}"
-        ".book-panel svg{touch-action:none;max-width:100%}</style>"
+        ".book-panel svg{touch-action:none;max-width:100%;height:auto}</style>"
         f'<div class="panel-controls">{rows}</div>'
         f'<svg viewBox="0 0 440 400" width="440" height="400" role="img" '
         f'aria-label="{html.escape(title)}"></svg>'
@@ -229,7 +229,7 @@ def explain(fig, lines, *, colour="#b00000"):
     width, height = fig.get_size_inches()
     # the book's text size for this figure (lib.plotting.style), wrapped to the figure's
     # width (a character is about 0.6 of the size wide), a line and a quarter a line
-    size = plt.rcParams["font.size"]
+    size = plotting.style.fontsize(width, fig.dpi, phone_px=plotting.style.PHONE_TEXT_PX)
     chars = max(20, int(0.98 * width * 72 / (0.6 * size)))
     lines = [
         piece
@@ -278,14 +278,13 @@ def arm_panel(q0_deg=(0, 90, -90, -45, 0)):
     page, dragging the drawing turns the view.
     """
 
+    @plotting.style.for_phone
     def draw(**q_deg):
         q = np.radians([q_deg[f"q{i + 1}"] for i in range(lynxmotion.N_JOINTS)])
         p = lynxmotion.position(q)
         psi = np.degrees(lynxmotion.pitch(q))
         fig, _ = plotting.arm_figure(q, figsize=(5.0, 4.6))
-        fig.suptitle(
-            f"p = ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m,  pitch = {psi:.0f} deg", fontsize=10
-        )
+        fig.suptitle(f"p = ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m,  pitch = {psi:.0f} deg")
         return fig
 
     return _panel(
@@ -315,6 +314,7 @@ def ik_panel(target=(0.2, 0.0, 0.1), pitch_deg=-90):
         Control("pitch", "pitch [deg]", pitch_deg, -180, 180, 5),
     ]
 
+    @plotting.style.for_phone
     def draw(x, y, z, pitch):
         return ik_figure([x, y, z], pitch, pitch_step=controls[3].step)
 
@@ -378,6 +378,7 @@ def _arm_plane(position):
     return np.array([np.cos(q1), np.sin(q1), 0.0])
 
 
+@plotting.style.for_phone
 def ik_figure(position, pitch_deg, *, pitch_step=5, figsize=(5.0, 4.6)):
     """The IK panel's picture: every solution (dashed and pale outside the joint limits),
     the target with its commanded approach (an arrow of length d5 from the facing family's
@@ -400,7 +401,7 @@ def ik_figure(position, pitch_deg, *, pitch_step=5, figsize=(5.0, 4.6)):
     else:  # configurations_figure wants at least one configuration
         fig = plt.figure(figsize=figsize)
         ax = plotting.setup_arm_axes(fig.add_subplot(projection="3d"))
-        ax.set_title(title, fontsize=10)
+        ax.set_title(title)
     ax.scatter(*position, color="tab:red", marker="x", s=60)
     # the pitch is measured in each family's own facing: facing the target (dark) and
     # reaching back over the base (pale) approach it from mirrored sides
@@ -441,6 +442,7 @@ def blend_panel(distance=0.0707, u=0.1, r=3.0):
         Control("r", "r = t2/t1", r, 1.0, 10.0, 0.5, digits=1),
     ]
 
+    @plotting.style.for_phone
     def draw(u, r):
         prof = trajectory.blend_profile(distance, u, r)
         fig, _ = plotting.profiles_figure(
@@ -450,8 +452,9 @@ def blend_panel(distance=0.0707, u=0.1, r=3.0):
             prof.qdd,
             units="m",
             title=f"one segment of {distance:.4f} m: T = {prof.t[-1]:.2f} s",
+            # made at its size, so that its text is sized for it (lib.plotting.style)
+            figsize=(7.0, 6.5),
         )
-        fig.set_size_inches(7.0, 5.0)
         return fig
 
     return _panel(
@@ -506,6 +509,7 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
         ),
     ]
 
+    @plotting.style.for_phone
     def draw(x, y, alpha, mode):
         fig, ax = plt.subplots(figsize=(5.0, 4.6))
         pose = (float(x), float(y), np.radians(alpha))
@@ -558,7 +562,9 @@ def scene_panel(controls, scene, title, extent):
     y_min, y_max); ``readout`` the HTML read out beside the drawing. ``scene`` may return a
     third item, lines of text the drawing writes at its foot (its title, or why a control
     changes nothing in that state). A layer that several states share (a world's obstacles)
-    is stored once. Returns the HTML of the panel.
+    is stored once. ``extent`` may also be a function of the controls' values that returns a
+    state's own extent (the front end then fits each drawing to its own). Returns the HTML
+    of the panel.
     """
     for c in controls:
         if c.kind not in ("select", "choice"):
@@ -573,12 +579,15 @@ def scene_panel(controls, scene, title, extent):
                 index[key] = len(layers)
                 layers.append(layer)
             ids.append(index[key])
-        scenes["|".join(str(v) for v in combo)] = {"layers": ids, "readout": readout}
+        key = "|".join(str(v) for v in combo)
+        scenes[key] = {"layers": ids, "readout": readout}
         if lines and lines[0]:
-            scenes["|".join(str(v) for v in combo)]["lines"] = list(lines[0])
-    return static_panel(
-        "scenes", controls, title, layers=layers, scenes=scenes, extent=[float(v) for v in extent]
-    )
+            scenes[key]["lines"] = list(lines[0])
+        if callable(extent):
+            own = extent(**dict(zip((c.name for c in controls), combo, strict=True)))
+            scenes[key]["extent"] = [float(v) for v in own]
+    whole = [float(v) for v in extent] if not callable(extent) else None
+    return static_panel("scenes", controls, title, layers=layers, scenes=scenes, extent=whole)
 
 
 #: the sensing ranges of the panel: the registry's (``bug.SENSING_RANGES``), as menu labels
@@ -690,6 +699,29 @@ def _bug_notes(planner, sensor_range, scene, result):
     return notes
 
 
+#: the live planner panel's figure [in]: the column's width (lib.plotting.style.COLUMN_PX),
+#: the room left and right of the world (the tick labels; the legend), below and above it
+#: (the tick labels; the title), and the least and most height of the world's axes
+LIVE_BUG_WIDTH, LIVE_BUG_SIDES, LIVE_BUG_ENDS = 6.7, (0.6, 2.9), (0.36, 0.45)
+LIVE_BUG_MIN_HEIGHT, LIVE_BUG_MAX_HEIGHT = 1.6, 4.0
+#: room about a world's obstacles, start and goal in the static planner panel [world units]
+MARGIN = 0.6
+
+
+def world_extent(scene, margin=MARGIN):
+    """The static planner panel's extent for the world ``scene``: its start, goal and
+    obstacles with ``margin`` about them, and the whole of the largest finite sensing circle
+    of :data:`lib.bug.SENSING_RANGES` about the start (with a tenth of the margin), so that
+    every state of the world is drawn whole and at one scale."""
+    points = np.vstack([scene.start, scene.goal, *scene.obstacles])
+    lo, hi = points.min(axis=0) - margin, points.max(axis=0) + margin
+    finite = [r for r in bug.SENSING_RANGES if np.isfinite(r)]
+    reach = max(finite, default=0.0) + 0.1 * margin
+    lo = np.minimum(lo, np.asarray(scene.start) - reach)
+    hi = np.maximum(hi, np.asarray(scene.start) + reach)
+    return (lo[0], hi[0], lo[1], hi[1])
+
+
 def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"):
     """Menus for the world and the planner and sliders for the sensing range and the step;
     every change re-runs the planner and redraws its path, coloured by mode.
@@ -715,13 +747,29 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
     near = min(STATIC_STEPS, key=lambda s: abs(float(s) - step))
     static = menus + [live[2], Control("step", "step", near, kind="choice", options=STATIC_STEPS)]
 
+    @plotting.style.for_phone
     def draw(world, planner, sensor_range, step):
         scene, result = _run(world, planner, sensor_range, step)
-        fig, ax = plt.subplots(figsize=(5.4, 4.2))
+        # the column's width: the world on the left, at the static panel's extent (the
+        # sensing circle of every range whole) and as high as its aspect asks, and its
+        # legend in the room on the right
+        x0, x1, y0, y1 = world_extent(scene)
+        width, (left, right), (below, above) = LIVE_BUG_WIDTH, LIVE_BUG_SIDES, LIVE_BUG_ENDS
+        high = min((width - left - right) * (y1 - y0) / (x1 - x0), LIVE_BUG_MAX_HEIGHT)
+        high = max(high, LIVE_BUG_MIN_HEIGHT)
+        fig, ax = plt.subplots(figsize=(width, high + below + above))
+        fig.subplots_adjust(
+            left=left / width,
+            right=1 - right / width,
+            bottom=below / (high + below + above),
+            top=1 - above / (high + below + above),
+        )
         plotting.draw_world(ax, scene, safety=0.1)
+        ax.set(xlim=(x0, x1), ylim=(y0, y1))
+        ax.set_anchor("W")
         plotting.draw_path(ax, result)
-        plotting.mode_legend(ax, loc="lower right")
-        ax.set_title(_title(planner, result), fontsize=10)
+        plotting.mode_legend(ax, loc="beside")
+        ax.set_title(_title(planner, result))
         if planner == "Tangent Bug" and 0 < float(sensor_range) < np.inf:
             t = np.linspace(0, 2 * np.pi, 121)
             ax.plot(
@@ -768,14 +816,10 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
             [title, *_bug_notes(planner, sensor_range, found, result)],
         )
 
-    points = np.vstack(
-        [
-            np.vstack([f.start, f.goal, *f.obstacles])
-            for f in (make() for make in bug.WORLDS.values())
-        ]
-    )
-    lo, hi = points.min(axis=0) - 0.6, points.max(axis=0) + 0.6
     static_html = scene_panel(
-        static, scene, "The planner's path in the chosen world", (lo[0], hi[0], lo[1], hi[1])
+        static,
+        scene,
+        "The planner's path in the chosen world",
+        lambda world, **_: world_extent(bug.WORLDS[world]()),
     )
     return _live(live, draw, static_html)
