@@ -9,6 +9,7 @@ by its pixels: rasterising every state cost minutes. The browser test (``browser
 
 import hashlib
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -369,6 +370,13 @@ def _text_box(t):
     return np.array([x0, y - 0.8 * size, x0 + width, y + 0.25 * size])
 
 
+#: the page's script runs in node; a reader without node skips these, but CI (which fetches
+#: axe-core with npm, so has node) must run them: there a missing node fails them
+NEEDS_NODE = pytest.mark.skipif(
+    not shutil.which("node") and not os.environ.get("CI"), reason="the page's script runs in node"
+)
+
+
 STATIC_PANELS = {
     "arm": lambda: widgets.arm_panel().static_html,
     "ik": lambda: widgets.ik_panel(target=(0.3, 0.0, 0.4), pitch_deg=0).static_html,
@@ -377,7 +385,7 @@ STATIC_PANELS = {
 }
 
 
-@pytest.mark.skipif(not shutil.which("node"), reason="the page's script runs in node")
+@NEEDS_NODE
 @pytest.mark.parametrize("name", [*sorted(STATIC_PANELS), "bug"])
 def test_static_panel_texts_show_at_the_book_s_size_apart_and_inside(name, bug_panel, tmp_path):
     static_html = bug_panel.static_html if name == "bug" else STATIC_PANELS[name]()
@@ -421,7 +429,7 @@ def _shape_points(shape):
     return np.zeros((0, 2))
 
 
-@pytest.mark.skipif(not shutil.which("node"), reason="the page's script runs in node")
+@NEEDS_NODE
 def test_static_planner_panel_draws_every_state_whole_above_its_text(bug_panel, tmp_path):
     """The sensing circle, the worlds and the paths lie inside the drawing, in every state,
     and the explanation's band below them: nothing is cut off at the SVG's edge."""
