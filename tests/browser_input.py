@@ -16,13 +16,14 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
   control shows an indicator (an outline or a box shadow it does not have unfocused); and the
   key that operates it (an arrow on a slider or a select, Enter or Space on a button) changes
   the panel's drawing or the player's frame (the speed slider: the speed it shows), or the
-  panel's drawing says why not (a visible ``.explain`` text, as for an IK target out of
-  reach). The key's opposite puts a slider or select back.
+  panel's drawing says why it cannot (a line that names the control and says it changes
+  nothing: SAYS_WHY). The key's opposite puts a slider or select back: the picture is the
+  one before. Each control is operated twice (ROUNDS), each time required to change it.
 - ``check_touch(page)``, on the phone (touch, no mouse): every control is tapped (a slider
   away from its thumb, a select then its next option picked, a button at its centre), the
   tapped point must be on the control (not under another element), and the tap must change
-  the picture as the key does. A page with panels or players where no control was tapped
-  fails.
+  the picture as the key does, twice (a slider tapped at another point of its track). A
+  page with panels or players where no control was tapped fails.
 
 ``self_test(new_context)`` runs these checks on small pages, each made to fail one of them
 (see SELF_TESTS), and on a clean page that must pass them all.
@@ -41,6 +42,25 @@ MAX_TABS = 3000  # the Tab walk's bound, whatever the page holds
 TAP_WAIT_MS = 120
 PLAY_WAIT_MS = 4000  # how long a player that was started may take to show its next frame
 
+# Whether a panel's drawing says why a control cannot change it, so that an unchanged drawing
+# is no fault: a line at its foot that names the control (its label's words before a unit in
+# brackets) and says that it changes nothing. So do the planners' panel (lib/widgets.py
+# _bug_notes: "Bug1 senses by touch: the range R changes nothing"; "the segment to the goal is
+# free: every planner takes it") and the 3-RRR's out of reach (lib/panels/view.js: "the
+# working mode chooses among solutions: here there are none"). Any other line says nothing of
+# why: a scene's title is written on every drawing, and a target out of reach still moves
+# with its sliders (the reason in red is redrawn with it).
+SAYS_WHY = r"""
+const SAYS_UNCHANGED = /changes nothing|every planner takes it|here there are none/;
+function saysWhy(svg, label) {
+  const name = String(label || '').replace(/\[.*$/, '').trim().toLowerCase();
+  return name !== '' && [...svg.querySelectorAll('.explain text')].some(t => {
+    const said = t.textContent.toLowerCase();
+    return t.getBBox().width > 0 && SAYS_UNCHANGED.test(said) && said.includes(name);
+  });
+}
+"""
+
 # the JavaScript every evaluation below starts with
 JS = r"""
 const ROOTS = '.book-panel, div.animation';
@@ -57,13 +77,13 @@ function where(c) {
     ? `panel ${n} (${root.dataset.kind}) control ${name}`
     : `player ${n} control ${name}`;
 }
+SAYS_WHY_JS
 function picture(c) {  // what a control changes: the panel's drawing, the player's frame
   const root = c.closest(ROOTS);
   if (root.matches('.book-panel')) {
     const svg = root.querySelector('svg');
-    const why = [...svg.querySelectorAll('.explain text')].filter(t =>
-      t.textContent.trim() && t.getBBox().width > 0);
-    return {shown: svg.innerHTML, explained: why.length > 0};
+    const label = c.labels && c.labels[0] ? c.labels[0].textContent : c.name;
+    return {shown: svg.innerHTML, explained: saysWhy(svg, label)};
   }
   const img = root.querySelector('img');
   const play = root.querySelector('button[data-act="play"]');
@@ -218,6 +238,7 @@ function labelOf(c) {  // [element, is it an icon, its text]
   return label ? [label, false, label.textContent.trim()] : [null, false, ''];
 }
 """
+JS = JS.replace("SAYS_WHY_JS", SAYS_WHY)
 
 LABELS = (
     "() => {"
@@ -388,12 +409,18 @@ WALK_END = """() => {
 
 
 def _changed(before, after):
-    """Whether a control's key or tap changed its picture, or the picture says why not."""
+    """Whether a control's key or tap changed its picture (the drawing's markup, its lines of
+    explanation among it), or, unchanged, the drawing says why this control cannot change it
+    (SAYS_WHY): any lines of explanation are not enough, a scene writes its title on each."""
     return after["shown"] != before["shown"] or (before["explained"] and after["explained"])
 
 
+ROUNDS = 2  # each control is operated this many times, each time required to change the picture
+
+
 def _operate(page, k, info, act_on, how):
-    """Operate control k (``act_on(step)`` presses its key or taps it); a problem or None."""
+    """Operate control k (``act_on(step)`` presses its key or taps it); a problem or None.
+    Where ``act_on("back")`` presses the opposite key, the picture must be put back."""
     before = info["before"]
     act_on("key")
     if info["act"] == "play":  # playing: the frames move on by themselves, and it pauses
@@ -415,10 +442,35 @@ def _operate(page, k, info, act_on, how):
         return None
     page.wait_for_timeout(20)
     after = page.evaluate(PICTURE, k)
-    act_on("back")
     if not _changed(before, after):
+        act_on("back")
         thing = "frame" if info["act"] else "picture"
         return f"{info['where']}: {how} changed nothing (its {thing} is the same)"
+    if act_on("back"):
+        page.wait_for_timeout(20)
+        back = page.evaluate(PICTURE, k)
+        if back["shown"] != before["shown"]:
+            return (
+                f"{info['where']}: {how} then its opposite ({info['back']}) did not put the"
+                " picture back"
+            )
+    return None
+
+
+def _operate_twice(page, k, act_on, how):
+    """Control k operated ROUNDS times, its state got ready each time (PREPARE): every time
+    must change the picture (a control that works once fails). The problem or None."""
+    for turn in range(ROUNDS):
+        info = page.evaluate(PREPARE, k)
+        found = _operate(
+            page,
+            k,
+            info,
+            lambda step, info=info, turn=turn: act_on(step, info, turn),
+            how + (f" (time {turn + 1} of {ROUNDS})" if turn else ""),
+        )
+        if found:
+            return found
     return None
 
 
@@ -446,15 +498,17 @@ def tab_walk(page):
                 f"{at['where']}: no visible focus indicator when reached by Tab"
                 f" (focused {at['style']!r}, unfocused {at['unfocused']!r})"
             )
-        info = page.evaluate(PREPARE, k)
 
-        def press(step, info=info):
+        def press(step, info, turn):
             if step == "key" or step == "again":
                 page.keyboard.press("Space" if step == "again" else info["key"])
             elif info.get("back"):
                 page.keyboard.press(info["back"])
+                return True
+            return False
 
-        found = _operate(page, k, info, press, f"its key ({info['key']})")
+        key = page.evaluate(PREPARE, k)["key"]
+        found = _operate_twice(page, k, press, f"its key ({key})")
         if found:
             problems.append(found)
     missing = page.evaluate(
@@ -501,21 +555,30 @@ def check_touch(page):
         "() => {" + JS + "; return [controls().length, document.querySelectorAll(ROOTS).length]; }"
     )
     problems, tapped = [], 0
-    for k in range(n):
-        info = page.evaluate(PREPARE, k)
-        x = None
+
+    def point_for(k, info):
+        x = None  # a slider away from its thumb: another point of its track each time
         if info["tag"] == "input" and info["type"] == "range":
             x = 0.15 if info["frac"] > 0.5 else 0.85
-        point = page.evaluate(TAP_POINT, [k, x, 0.5])
+        return page.evaluate(TAP_POINT, [k, x, 0.5])
+
+    for k in range(n):
+        info = page.evaluate(PREPARE, k)
+        point = point_for(k, info)
         if point.get("why"):
             problems.append(f"{info['where']}: cannot be tapped: {point['why']}")
             continue
         tapped += 1
+        at = {}
 
-        def tap(step, info=info, point=point, k=k):
+        def tap(step, info, turn, k=k, at=at):
             if step == "back":
-                return
-            page.touchscreen.tap(point["x"], point["y"])
+                return False
+            if step == "key":
+                at.update(point_for(k, info))
+            if at.get("why"):
+                return False  # the picture stays the same: reported as such
+            page.touchscreen.tap(at["x"], at["y"])
             page.wait_for_timeout(TAP_WAIT_MS)
             if info["tag"] == "select" and step == "key":
                 # a tap opens the phone's own list of options, which a page cannot reach;
@@ -526,8 +589,9 @@ def check_touch(page):
                     control.select_option(info["next"])
                 else:
                     problems.append(f"{info['where']}: a tap did not focus it")
+            return False
 
-        found = _operate(page, k, info, tap, "a tap")
+        found = _operate_twice(page, k, tap, "a tap")
         if found:
             problems.append(found)
     if roots and not tapped:
@@ -543,8 +607,37 @@ def check_touch(page):
 # (what is added to the clean page, where it is checked, what must be reported).
 
 LABEL_AT = ("labels 1280", "labels 390")
-SELF_TESTS = {
-    "clean": ("", ("labels 1280", "labels 390", "tab", "touch"), None),
+EVERY_RUN = ("labels 1280", "labels 390", "tab", "touch")
+SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_test_parts)
+    "clean": ("", EVERY_RUN, None),
+    "clean-scenes": ("", EVERY_RUN, None, "scenes"),
+    "scenes-dead": (  # each scene writes its title: an explanation, but of nothing
+        "<script>document.querySelector('.book-panel').addEventListener('input',"
+        " e => e.stopImmediatePropagation(), true)</script>",
+        ("tab", "touch"),
+        "changed nothing",
+        "scenes",
+    ),
+    "tab-back-key-dead": (
+        "<script>document.querySelector('.book-panel input[name=x]').addEventListener("
+        "'keydown', e => { if (e.key === 'ArrowLeft') e.preventDefault(); })</script>",
+        ("tab",),
+        "did not put the picture back",
+    ),
+    "works-once": (
+        "<script>let used = false; document.querySelector('.book-panel').addEventListener("
+        "'input', e => { if (e.target.name === 'x') { if (used) e.stopImmediatePropagation();"
+        " used = true; } }, true)</script>",
+        ("touch",),
+        "(time 2 of 2) changed nothing",
+    ),
+    "button-works-once": (
+        "<script>let n = 0; document.querySelector('.book-player button[data-act=next]')"
+        ".addEventListener('click', e => { if (n++) e.stopImmediatePropagation(); }, true)"
+        "</script>",
+        ("tab", "touch"),
+        "(time 2 of 2) changed nothing",
+    ),
     "label-sr-only": (
         "<style>.book-panel label[for$='-x']{position:absolute;width:1px;height:1px;padding:0;"
         "margin:-1px;overflow:hidden;clip:rect(0,0,0,0);white-space:nowrap;border:0}</style>",
@@ -704,7 +797,24 @@ def _self_test_parts():
         "panel": panel,
         "player": animation_html(anim).data,
         "script": widgets.front_end_script(),
+        "scenes": _scenes_panel(),
     }
+
+
+def _scenes_panel():
+    """A panel of precomputed scenes (as the planners' panel of chapter 5): two menus, a dot
+    that each moves, and a title written at the drawing's foot on every scene."""
+    controls = [
+        widgets.Control("world", "world", "one", kind="select", options=("one", "two", "three")),
+        widgets.Control("planner", "planner", "slow", kind="select", options=("slow", "fast")),
+    ]
+
+    def scene(world, planner):
+        x = ("one", "two", "three").index(world) + (0.5 if planner == "fast" else 0.0)
+        dot = [{"kind": "points", "points": [[x, 1.0]], "fill": "#000", "size": 4}]
+        return [dot], f"{planner} in world {world}", [f"{planner}: reached in world {world}"]
+
+    return widgets.scene_panel(controls, scene, "A dot in a chosen world", (-0.5, 3.5, 0, 2))
 
 
 def _run_check(new_context, path, run):
@@ -732,9 +842,11 @@ def self_test(new_context):
     parts = _self_test_parts()
     lines, ok = [], True
     with tempfile.TemporaryDirectory() as tmp:
-        for name, (fault, runs, want) in SELF_TESTS.items():
+        for name, (fault, runs, want, *panel) in SELF_TESTS.items():
             path = Path(tmp) / f"{name}.html"
-            path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **parts))
+            page_parts = {**parts, "panel": parts[panel[0]] if panel else parts["panel"]}
+            del page_parts["scenes"]
+            path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **page_parts))
             for run in runs:
                 found = _run_check(new_context, path, run)
                 good = any(want in f for f in found) if want else not found

@@ -14,6 +14,7 @@ Returns a list of problems; prints one line of what it checked per page with pan
 """
 
 import numpy as np
+from browser_input import SAYS_WHY
 from playwright.sync_api import expect
 
 from lib import lynxmotion, widgets
@@ -33,18 +34,21 @@ CONTROLS = """root => [...root.querySelectorAll('input, select')].map(c => {
           label: label ? label.textContent.trim() : '', shown: !!shown};
 })"""
 
-# set a state, read the drawing; returns the SVG's markup and whether it shows a reason
-SET_AND_DRAW = """([root, state]) => {
+# set a state, read the drawing; returns the SVG's markup and whether it says why the control
+# of that label cannot change it (browser_input.SAYS_WHY)
+SET_AND_DRAW = (
+    """([root, state, label]) => {"""
+    + SAYS_WHY
+    + """
   for (const [name, value] of Object.entries(state)) {
     const c = root.querySelector('[name="' + name + '"]');
     c.value = String(value);
     c.dispatchEvent(new Event('input', {bubbles: true}));
   }
   const svg = root.querySelector('svg');
-  const why = [...svg.querySelectorAll('.explain text')].filter(t =>
-    t.textContent.trim() && t.getBBox().width > 0);
-  return {svg: svg.innerHTML, explained: why.length > 0};
+  return {svg: svg.innerHTML, explained: saysWhy(svg, label)};
 }"""
+)
 
 
 def _grid(c):
@@ -96,12 +100,12 @@ def _answers(page, root, n, kind, controls):
             for value in dict.fromkeys(ends):
                 k = options.index(value) if value in options else 0
                 other = options[k + 1] if k + 1 < len(options) else options[k - 1]
-                a = page.evaluate(SET_AND_DRAW, [root, {**state, c["name"]: value}])
-                b = page.evaluate(SET_AND_DRAW, [root, {**state, c["name"]: other}])
+                a = page.evaluate(SET_AND_DRAW, [root, {**state, c["name"]: value}, c["label"]])
+                b = page.evaluate(SET_AND_DRAW, [root, {**state, c["name"]: other}, c["label"]])
                 moves += 1
                 if a["svg"] == b["svg"] and not (a["explained"] and b["explained"]):
                     silent.append((c["name"], value, other, state))
-    page.evaluate(SET_AND_DRAW, [root, first])
+    page.evaluate(SET_AND_DRAW, [root, first, ""])
     problems = [
         f"panel {n} ({kind}): moving {name} from {a} to {b} at {state} changed nothing"
         " and the drawing says nothing of why"
