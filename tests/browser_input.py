@@ -187,10 +187,15 @@ function seen(label, icon, c, note = {}) {  // why a label (text, or an icon) is
   const own = hit && (hit === label || label.contains(hit) || hit === c);
   if (!own) return `under another element (${hit ? hit.tagName.toLowerCase() + '.'
                                               + String(hit.className).split(' ')[0] : 'none'})`;
-  const bg = background(label);
-  if (bg.image) return 'on a background image, whose contrast this check cannot judge';
-  let colour, large;
+  const contrast = (colour, below) => {
+    const [a, b] = [luminance(over(colour, below)), luminance(below)];
+    return (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+  };
+  const say = (colour, below) => ` (colour rgba(${colour.map(v => +v.toFixed(2))})`
+    + ` over rgb(${below.slice(0, 3)}))`;
   if (icon) {
+    const bg = background(label);
+    if (bg.image) return 'on a background image, whose contrast this check cannot judge';
     const paint = [...label.querySelectorAll('path, rect, circle, polygon, use')].map(p => {
       const ps = getComputedStyle(p);
       const fill = ps.fill !== 'none' ? ps.fill : ps.stroke;
@@ -199,31 +204,61 @@ function seen(label, icon, c, note = {}) {  // why a label (text, or an icon) is
       return a;
     });
     if (!paint.length) return 'an icon with nothing drawn in it';
-    colour = paint.reduce((a, b) => (a[3] >= b[3] ? a : b));
-    large = true;
-  } else {
-    const sizes = [];
-    const walker = document.createTreeWalker(label, NodeFilter.SHOW_TEXT);
-    while (walker.nextNode()) {
-      if (walker.currentNode.textContent.trim())
-        sizes.push(parseFloat(getComputedStyle(walker.currentNode.parentElement).fontSize));
-    }
-    const size = Math.min(...sizes);
-    note.size = size;
-    if (size < 12) return `type of ${size} px, under 12 px`;
-    const bold = Number(s.fontWeight) >= 700;
-    large = size >= 24 || (bold && size >= 18.66);
-    colour = rgba(s.webkitTextFillColor || s.color);
-    colour[3] *= opacity(label);
+    const colour = paint.reduce((a, b) => (a[3] >= b[3] ? a : b));
+    const ratio = contrast(colour, bg.colour);
+    note.ratio = ratio;
+    if (ratio < 3) return `contrast ${ratio.toFixed(2)}:1, under 3:1` + say(colour, bg.colour);
+    return '';
   }
-  const fg = over(colour, bg.colour);
-  const [a, b] = [luminance(fg), luminance(bg.colour)];
-  const ratio = (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
-  const need = large ? 3 : 4.5;
-  note.ratio = ratio;
-  if (ratio < need) return `contrast ${ratio.toFixed(2)}:1, under ${need}:1`
-    + ` (colour rgba(${colour.map(v => +v.toFixed(2))}) over rgb(${bg.colour.slice(0, 3)}))`;
+  // a text label: each of its texts as drawn by the element that holds it (a label may hold
+  // markup: a span of its own colour, opacity or visibility), at the size it is drawn at
+  const texts = [];
+  const walker = document.createTreeWalker(label, NodeFilter.SHOW_TEXT);
+  while (walker.nextNode()) {
+    if (walker.currentNode.textContent.trim()) texts.push(walker.currentNode);
+  }
+  if (!texts.length) return 'no text in it';
+  let worst = null;
+  for (const t of texts) {
+    const holder = t.parentElement;
+    const hs = getComputedStyle(holder);
+    if (hs.visibility !== 'visible')
+      return `visibility ${hs.visibility} (on its text's ${holder.tagName.toLowerCase()})`;
+    const size = drawnSize(t, hs);
+    note.size = Math.min(note.size ?? Infinity, size);
+    if (size < 12) return `type of ${+size.toFixed(1)} px, under 12 px`;
+    const bg = background(holder);
+    if (bg.image) return 'on a background image, whose contrast this check cannot judge';
+    const colour = rgba(hs.webkitTextFillColor || hs.color);
+    colour[3] *= opacity(holder);
+    const bold = Number(hs.fontWeight) >= 700;
+    const need = size >= 24 || (bold && size >= 18.66) ? 3 : 4.5;
+    const ratio = contrast(colour, bg.colour);
+    if (!worst || ratio / need < worst.ratio / worst.need) worst = {ratio, need, colour, bg};
+  }
+  note.ratio = worst.ratio;
+  if (worst.ratio < worst.need) return `contrast ${worst.ratio.toFixed(2)}:1, under`
+    + ` ${worst.need}:1` + say(worst.colour, worst.bg.colour);
   return '';
+}
+function drawnSize(t, style) {  // the size text t is drawn at: its type's, times any scale
+  // (a transform or a zoom of an ancestor), from its height against the same text unscaled
+  const range = document.createRange();
+  range.selectNodeContents(t);
+  const rects = [...range.getClientRects()].filter(r => r.height > 0);
+  if (!rects.length) return 0;
+  const probe = document.createElement('span');
+  probe.style.cssText = 'position:absolute;left:0;top:0;visibility:hidden;white-space:pre;'
+    + 'line-height:normal;transform:none;zoom:1';
+  for (const k of ['fontFamily', 'fontSize', 'fontStyle', 'fontWeight', 'fontStretch',
+                   'fontVariant', 'letterSpacing']) probe.style[k] = style[k];
+  probe.textContent = t.textContent.trim();
+  document.documentElement.appendChild(probe);
+  range.selectNodeContents(probe);
+  const own = Math.max(...[...range.getClientRects()].map(r => r.height), 0);
+  probe.remove();
+  const size = parseFloat(style.fontSize);
+  return own > 0 ? size * Math.max(...rects.map(r => r.height)) / own : size;
 }
 function labelOf(c) {  // [element, is it an icon, its text]
   if (c.tagName === 'BUTTON') {
@@ -678,6 +713,38 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         "<style>.book-player label[for$='-speed']{font-size:11px}</style>",
         LABEL_AT,
         "type of 11 px, under 12 px",
+    ),
+    "label-scaled-panel": (  # every label drawn at 0.7 of its 16 px type: 11.2 px
+        "<style>.book-panel .panel-controls{transform:scale(.7);transform-origin:0 0}</style>",
+        LABEL_AT,
+        "type of 11.2 px, under 12 px",
+    ),
+    "label-zoomed-panel": (
+        "<style>.book-panel .panel-controls{zoom:.7}</style>",
+        LABEL_AT,
+        "under 12 px",
+    ),
+    "label-span-faint": (  # the label's own colour is black, its text's is not
+        "<script>document.querySelectorAll('.book-panel label').forEach(l => {"
+        "l.innerHTML = '<span style=\"color:#e8e8e8\">' + l.textContent + '</span>'; })"
+        "</script>",
+        LABEL_AT,
+        "under 4.5:1",
+    ),
+    "label-span-opacity-0": (
+        "<script>document.querySelectorAll('.book-panel label').forEach(l => {"
+        "l.innerHTML = '<span style=\"opacity:0\">' + l.textContent + '</span>'; })"
+        "</script>",
+        LABEL_AT,
+        "contrast 1.00:1",
+    ),
+    "label-no-text": (  # a box of its own size, and no text in it
+        "<script>const l = document.querySelector('.book-panel label[for$=\"-x\"]');"
+        "l.dataset.t = l.textContent; l.innerHTML = '<span style=\"display:inline-block;"
+        "width:4em;height:1.2em\"></span>'; document.querySelector('.book-panel input[name=x]')"
+        ".setAttribute('aria-label', l.dataset.t);</script>",
+        ("labels 1280",),
+        "no text",
     ),
     "label-shrunk": (
         "<style>.book-panel label[for$='-x']{display:inline-block;transform:scale(.5)}</style>",
