@@ -29,11 +29,14 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
 (see SELF_TESTS), and on a clean page that must pass them all.
 """
 
+import io
 import tempfile
 from pathlib import Path
 
 import matplotlib
 import matplotlib.pyplot as plt
+import numpy as np
+from PIL import Image
 
 from lib import widgets
 from lib.plotting.player import Animation, animation_html
@@ -320,6 +323,135 @@ def _words(text):
     return " ".join(text.split()).lower()
 
 
+# ------------------------------------------------------------------ pixels
+# What the styles say is not what is drawn (a filter, a blend, a mask, an overlay that lets
+# taps through, a control of opacity 0): the drawn pixels are compared, the thing shown
+# against the thing hidden (HIDE_STYLE), where they differ by a contrast of at least...
+TEXT_CONTRAST = 4.5  # ...for a label's text: at least TEXT_INK of its boxes' area
+ICON_CONTRAST = 3.0  # ...for an icon (and large text), and for a control (its own marks)
+TEXT_INK = 0.05  # (the book's 16 px labels ink about 15 % of their boxes)
+ICON_INK = 0.06  # (the player's icons, about 20 %)
+CONTROL_INK = 40  # px: a control shows at least this many (the book's: 144 px and more)
+FOCUS_NEAR = 10  # px: a focus indicator is drawn within this distance of its control
+FOCUS_CONTRAST = 3.0  # its pixels differ this much from the unfocused ones, on at least half
+# the control's perimeter (a 1 px line along two of its sides)
+
+HIDE_STYLE = """
+[data-input-hide=text], [data-input-hide=text] *, [data-input-hide=text]::before,
+[data-input-hide=text]::after {
+  color: transparent !important; -webkit-text-fill-color: transparent !important;
+  -webkit-text-stroke-color: transparent !important; text-shadow: none !important;
+  text-decoration-color: transparent !important; caret-color: transparent !important; }
+[data-input-hide=all], [data-input-hide=all] *, [data-input-hide=all]::before,
+[data-input-hide=all]::after { visibility: hidden !important; }
+"""
+
+BOXES = (
+    "k => {"
+    + JS
+    + """
+  const c = controls()[k];
+  c.scrollIntoView({block: 'center', inline: 'nearest'});
+  const [label, icon] = labelOf(c);
+  const box = r => ({x: r.left, y: r.top, width: r.width, height: r.height});
+  let rects = [];
+  if (label && icon) rects = [label.getBoundingClientRect()];
+  else if (label) {
+    const range = document.createRange();
+    range.selectNodeContents(label);
+    rects = [...range.getClientRects()];
+  }
+  return {control: box(c.getBoundingClientRect()),
+          label: rects.filter(r => r.width > 0 && r.height > 0).map(box), icon,
+          view: {width: document.documentElement.clientWidth, height: innerHeight}};
+}"""
+)
+HIDE = (
+    "([k, what]) => {"
+    + JS
+    + """
+  const c = controls()[k];
+  const [label, icon] = labelOf(c);
+  document.querySelectorAll('[data-input-hide]').forEach(e => e.removeAttribute('data-input-hide'));
+  if (what === 'control') c.dataset.inputHide = 'all';
+  if (what === 'label' && label) label.dataset.inputHide = icon ? 'all' : 'text';
+}"""
+)
+
+
+def _union(boxes, view, margin=0):
+    """The box around ``boxes`` (x, y, width, height), ``margin`` wider, inside the window."""
+    x0 = max(0, min(b["x"] for b in boxes) - margin)
+    y0 = max(0, min(b["y"] for b in boxes) - margin)
+    x1 = min(view["width"], max(b["x"] + b["width"] for b in boxes) + margin)
+    y1 = min(view["height"], max(b["y"] + b["height"] for b in boxes) + margin)
+    if x1 - x0 < 1 or y1 - y0 < 1:
+        return None
+    return {"x": x0, "y": y0, "width": x1 - x0, "height": y1 - y0}
+
+
+def _shot(page, clip):
+    """The window's pixels in ``clip``, one per CSS pixel, as an array of luminances."""
+    png = page.screenshot(clip=clip, scale="css", animations="disabled", caret="hide")
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float) / 255
+    linear = np.where(rgb <= 0.03928, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    return linear @ np.array([0.2126, 0.7152, 0.0722])
+
+
+def _contrast(a, b):
+    """The contrast of each pixel of one shot against the same pixel of another."""
+    h, w = min(a.shape[0], b.shape[0]), min(a.shape[1], b.shape[1])
+    a, b = a[:h, :w], b[:h, :w]
+    return (np.maximum(a, b) + 0.05) / (np.minimum(a, b) + 0.05)
+
+
+def _inside(contrast, clip, boxes):
+    """A mask of the pixels of ``contrast`` (a shot of ``clip``) inside any of ``boxes``."""
+    mask = np.zeros(contrast.shape, dtype=bool)
+    for b in boxes:
+        x0, y0 = round(b["x"] - clip["x"]), round(b["y"] - clip["y"])
+        x1, y1 = round(b["x"] + b["width"] - clip["x"]), round(b["y"] + b["height"] - clip["y"])
+        mask[max(0, y0) : max(0, y1), max(0, x0) : max(0, x1)] = True
+    return mask
+
+
+def drawn(page, k):
+    """Control k and its label as drawn: (why the control is not seen or '', why its label is
+    not seen or '', the share of the label's boxes its text inks)."""
+    boxes = page.evaluate(BOXES, k)
+    clip = _union([boxes["control"], *boxes["label"]], boxes["view"], 2)
+    if clip is None:
+        return "it is not in the window", "", None
+    shown = _shot(page, clip)
+    page.evaluate(HIDE, [k, "control"])
+    without = _shot(page, clip)
+    page.evaluate(HIDE, [k, "label"])
+    unlabelled = _shot(page, clip)
+    page.evaluate(HIDE, [k, ""])
+    marks = _contrast(shown, without) >= ICON_CONTRAST
+    marks &= _inside(marks, clip, [boxes["control"]])
+    control = ""
+    if marks.sum() < CONTROL_INK:
+        control = (
+            f"only {int(marks.sum())} of its pixels are drawn apart from what is behind it"
+            f" (contrast {ICON_CONTRAST:g}:1), fewer than {CONTROL_INK}"
+        )
+    if not boxes["label"]:
+        return control, "", None
+    need = ICON_CONTRAST if boxes["icon"] else TEXT_CONTRAST
+    least = ICON_INK if boxes["icon"] else TEXT_INK
+    area = _inside(shown, clip, boxes["label"])
+    ink = (_contrast(shown, unlabelled) >= need) & area[: shown.shape[0], : shown.shape[1]]
+    share = float(ink.sum() / max(area.sum(), 1))
+    label = ""
+    if share < least:
+        label = (
+            f"its pixels stand apart from what is behind them (contrast {need:g}:1) on"
+            f" {100 * share:.1f} % of its box, under {100 * least:g} %"
+        )
+    return control, label, share
+
+
 def labels(page, size):
     """Every control's label seen, and its accessible name holding it: (report, problems);
     the report counts the controls and gives the least contrast and the smallest type of
@@ -327,6 +459,17 @@ def labels(page, size):
     found = page.evaluate(LABELS)
     names = accessible_names(page)
     problems = []
+    style = page.add_style_tag(content=HIDE_STYLE)
+    try:
+        pixels = [drawn(page, k) for k in range(len(found))]
+    finally:
+        style.evaluate("s => s.remove()")
+        page.evaluate("() => window.scrollTo(0, 0)")
+    inks = [
+        share
+        for (_, _, share), c in zip(pixels, found, strict=True)
+        if share is not None and not c["icon"]
+    ]
     texts = [c["ratio"] for c in found if "ratio" in c and not c["icon"]]
     icons = [c["ratio"] for c in found if "ratio" in c and c["icon"]]
     sizes = [c["size"] for c in found if "size" in c]
@@ -335,15 +478,20 @@ def labels(page, size):
         "least_contrast": round(min(texts), 2) if texts else None,
         "least_icon_contrast": round(min(icons), 2) if icons else None,
         "smallest_type_px": min(sizes) if sizes else None,
+        "least_ink": round(min(inks), 3) if inks else None,
     }
     if len(names) != len(found):
         return report, [
             f"{len(found)} controls in the page, {len(names)} in its accessibility tree"
         ]
-    for c, name in zip(found, names, strict=True):
+    for c, name, (control, label, _) in zip(found, names, pixels, strict=True):
+        thing = "icon" if c["icon"] else f"label {c['text']!r}"
         if c["why"]:
-            thing = "icon" if c["icon"] else f"label {c['text']!r}"
             problems.append(f"{c['where']}: its {thing} is not seen at {size}: {c['why']}")
+        elif label:
+            problems.append(f"{c['where']}: its {thing} is not seen at {size}: {label}")
+        if control:
+            problems.append(f"{c['where']}: the control itself is not seen at {size}: {control}")
         if not name.strip():
             problems.append(f"{c['where']}: its accessible name is empty")
         elif c["text"] and _words(c["text"]) not in _words(name):
@@ -745,6 +893,33 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         ".setAttribute('aria-label', l.dataset.t);</script>",
         ("labels 1280",),
         "no text",
+    ),
+    "control-opacity-0": (
+        "<style>.book-panel input[name=x]{opacity:0}</style>",
+        LABEL_AT,
+        "the control itself is not seen",
+    ),
+    "control-under-overlay": (  # a white sheet over the controls, that lets taps through
+        "<style>.book-panel .panel-controls{position:relative}.book-panel .panel-controls::after"
+        "{content:'';position:absolute;inset:0;background:#fff;pointer-events:none}</style>",
+        LABEL_AT,
+        "the control itself is not seen",
+    ),
+    "label-blurred": (
+        "<style>.book-panel label[for$='-x']{filter:blur(6px)}</style>",
+        LABEL_AT,
+        "its pixels stand apart from what is behind them",
+    ),
+    "label-masked": (
+        "<style>.book-panel label[for$='-x']{-webkit-mask-image:linear-gradient(transparent,"
+        "transparent);mask-image:linear-gradient(transparent,transparent)}</style>",
+        LABEL_AT,
+        "its pixels stand apart from what is behind them",
+    ),
+    "icon-path-shrunk": (
+        "<style>.book-player button[data-act=next] svg path{transform:scale(.08)}</style>",
+        LABEL_AT,
+        "its icon is not seen",
     ),
     "label-shrunk": (
         "<style>.book-panel label[for$='-x']{display:inline-block;transform:scale(.5)}</style>",
