@@ -657,6 +657,41 @@ def _operate_twice(page, k, act_on, how):
     return None
 
 
+FOCUS_BOX = """() => {
+  const r = document.activeElement.getBoundingClientRect();
+  return {control: {x: r.left, y: r.top, width: r.width, height: r.height},
+          view: {width: document.documentElement.clientWidth, height: innerHeight}};
+}"""
+
+
+def focus_seen(page):
+    """Why the focused control's focus indicator is not seen, or '': the window within
+    FOCUS_NEAR px of the control, focused and not, must differ by FOCUS_CONTRAST on at least
+    half the control's perimeter of pixels (an outline of 1 px along two sides). An outline
+    too thin, too faint, too far, or clipped away fails, as no style tells."""
+    boxes = page.evaluate(FOCUS_BOX)
+    clip = _union([boxes["control"]], boxes["view"], FOCUS_NEAR)
+    if clip is None:
+        return "it is not in the window when focused"
+    focused = _shot(page, clip)
+    page.evaluate(
+        "() => { window.__inputFocused = document.activeElement; document.activeElement.blur(); }"
+    )
+    unfocused = _shot(page, clip)
+    page.evaluate(
+        "() => { window.__inputFocused.focus({preventScroll: true});"
+        " delete window.__inputFocused; }"
+    )
+    changed = int((_contrast(focused, unfocused) >= FOCUS_CONTRAST).sum())
+    need = round(boxes["control"]["width"] + boxes["control"]["height"])
+    if changed < need:
+        return (
+            f"{changed} pixels within {FOCUS_NEAR} px of it change by {FOCUS_CONTRAST:g}:1 when"
+            f" it is focused, fewer than {need} (half its perimeter)"
+        )
+    return ""
+
+
 def tab_walk(page):
     """Tab from the top of the page through it: every control reached, in document order,
     with a focus indicator, and operated by its key. Returns (report, problems)."""
@@ -681,6 +716,10 @@ def tab_walk(page):
                 f"{at['where']}: no visible focus indicator when reached by Tab"
                 f" (focused {at['style']!r}, unfocused {at['unfocused']!r})"
             )
+        else:
+            unseen = focus_seen(page)
+            if unseen:
+                problems.append(f"{at['where']}: its focus indicator is not seen: {unseen}")
 
         def press(step, info, turn):
             if step == "key" or step == "again":
@@ -980,6 +1019,38 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         "<style>.book-player button{outline:2px solid #333!important}</style>",
         ("tab",),
         "no visible focus indicator",
+    ),
+    "focus-white": (  # an outline, white on a white page
+        "<style>.book-panel input:focus-visible,.book-panel select:focus-visible"
+        "{outline:3px solid #fff!important}</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-faint": (
+        "<style>.book-panel input:focus-visible,.book-panel select:focus-visible"
+        "{outline:3px solid rgba(0,0,0,.02)!important}</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-far": (
+        "<style>.book-panel input:focus-visible,.book-panel select:focus-visible"
+        "{outline:3px solid #000!important;outline-offset:3000px}</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-shadow-transparent": (
+        "<style>.book-panel input,.book-panel select{outline:none!important}"
+        ".book-panel input:focus,.book-panel select:focus{box-shadow:0 0 0 3px transparent}"
+        "</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-clipped": (
+        "<style>.book-panel .panel-control{overflow:hidden}.book-panel input:focus-visible,"
+        ".book-panel select:focus-visible{outline:2px solid #000!important;outline-offset:3px}"
+        "</style>",
+        ("tab",),
+        "its focus indicator is not seen",
     ),
     "tab-slider-inert": (
         "<script>document.querySelector('.book-panel input[name=alpha]')"
