@@ -30,7 +30,9 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
 """
 
 import io
+import re
 import tempfile
+from html.parser import HTMLParser
 from pathlib import Path
 
 import matplotlib
@@ -299,6 +301,48 @@ LABELS = (
 )
 
 
+class _Declared(HTMLParser):
+    """The panels and players a page's HTML holds as it is served, and their controls."""
+
+    def __init__(self):
+        super().__init__()
+        self.roots, self.controls, self.depth = 0, 0, 0  # depth: of divs inside a root
+
+    def handle_starttag(self, tag, attrs):
+        classes = (dict(attrs).get("class") or "").split()
+        if self.depth:
+            self.depth += tag == "div"
+            self.controls += tag in ("input", "select", "button")
+        elif tag == "div" and ("book-panel" in classes or "animation" in classes):
+            self.roots, self.depth = self.roots + 1, 1
+
+    def handle_endtag(self, tag):
+        if self.depth and tag == "div":
+            self.depth -= 1
+
+
+CHAPTER = re.compile(r"/chapters/0[1-5]_[^/]*\.html$")
+
+
+def declared(page, found, what):
+    """Problems of a check that found ``found`` controls on the page: the page's own HTML
+    (its file) declares as many, in its panels and players; a chapter's page has some."""
+    url = page.url
+    if not url.startswith("file://"):
+        return []
+    source = _Declared()
+    source.feed(Path(url.removeprefix("file://").split("#")[0]).read_text(encoding="utf-8"))
+    problems = []
+    if found != source.controls:
+        problems.append(
+            f"{what} found {found} controls, the page's HTML declares {source.controls} in"
+            f" {source.roots} panels and players"
+        )
+    if CHAPTER.search(url) and not source.controls:
+        problems.append("a chapter's page without a panel or a player: no control to check")
+    return problems
+
+
 def accessible_names(page):
     """Every control's accessible name, as Chromium's accessibility tree has it, in order."""
     cdp = page.context.new_cdp_session(page)
@@ -480,8 +524,9 @@ def labels(page, size):
         "smallest_type_px": min(sizes) if sizes else None,
         "least_ink": round(min(inks), 3) if inks else None,
     }
+    problems += declared(page, len(found), f"the labels' check at {size}")
     if len(names) != len(found):
-        return report, [
+        return report, problems + [
             f"{len(found)} controls in the page, {len(names)} in its accessibility tree"
         ]
     for c, name, (control, label, _) in zip(found, names, pixels, strict=True):
@@ -738,6 +783,7 @@ def tab_walk(page):
         [k for k in range(n) if k not in reached],
     )
     problems += [f"{m}: unreachable by Tab ({presses} presses from the top)" for m in missing]
+    problems += declared(page, n, "the Tab walk")
     page.evaluate(WALK_END)
     return {"controls": n, "tabbed": len(reached), "presses": presses}, problems
 
@@ -816,6 +862,7 @@ def check_touch(page):
         found = _operate_twice(page, k, tap, "a tap")
         if found:
             problems.append(found)
+    problems += declared(page, n, "the touch check")
     if roots and not tapped:
         problems.append(
             f"none of the page's {n} controls of {roots} panels and players could be tapped"
@@ -1051,6 +1098,11 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         "</style>",
         ("tab",),
         "its focus indicator is not seen",
+    ),
+    "player-removed": (  # the page's HTML holds a player the page does not show
+        "<script>document.querySelector('div.animation').remove()</script>",
+        EVERY_RUN,
+        "the page's HTML declares 11 in 2 panels and players",
     ),
     "tab-slider-inert": (
         "<script>document.querySelector('.book-panel input[name=alpha]')"
