@@ -7,13 +7,19 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
   ``<label>``; a button's own text, or its icon) is really seen once scrolled into view: its
   text is drawn (non-zero boxes, at least 12 px high), at least 90 % of it inside the window
   and inside every box that clips it (overflow, ``clip``, no ``clip-path``), not under another
-  element, ``visibility: visible``, at least 12 px type, and its colour, with the opacity of
-  it and its ancestors, against the background behind it at least 4.5:1 (3:1 for large text
-  and for an icon). Every control's accessible name, as Chromium computes it (its
-  accessibility tree, read over CDP), is not empty and holds the visible label's text.
+  element, ``visibility: visible``, and each of its texts (a label may hold markup) at least
+  12 px as drawn (a scaled or zoomed ancestor shrinks it), in the colour of the element that
+  holds it, with the opacity of that and its ancestors, against the background behind it at
+  least 4.5:1 (3:1 for large text and for an icon); a label without text fails. Then by
+  pixels (``drawn``): the label shown against its text made transparent (an icon: hidden)
+  must differ by that contrast on a share of its box, and the control shown against it
+  hidden on some pixels (an opacity of 0, a sheet over it that lets taps through, a filter or
+  a mask fail). Every control's accessible name, as Chromium computes it (its accessibility
+  tree, read over CDP), is not empty and holds the visible label's text.
 - ``tab_walk(page)``, at 1280 px: from the top of the page, Tab (at most once per tabbable
   element of the page, and some) reaches every control, in document order; the focused
-  control shows an indicator (an outline or a box shadow it does not have unfocused); and the
+  control shows an indicator (an outline or a box shadow it does not have unfocused), seen
+  in the pixels near it, focused against unfocused (``focus_seen``); and the
   key that operates it (an arrow on a slider or a select, Enter or Space on a button) changes
   the panel's drawing or the player's frame (the speed slider: the speed it shows), or the
   panel's drawing says why it cannot (a line that names the control and says it changes
@@ -24,6 +30,9 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
   tapped point must be on the control (not under another element), and the tap must change
   the picture as the key does, twice (a slider tapped at another point of its track). A
   page with panels or players where no control was tapped fails.
+
+Each check also counts the controls it found against those the page's HTML declares in its
+panels and players (``declared``); a chapter's page must declare some.
 
 ``self_test(new_context)`` runs these checks on small pages, each made to fail one of them
 (see SELF_TESTS), and on a clean page that must pass them all.
