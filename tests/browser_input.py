@@ -7,32 +7,47 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
   ``<label>``; a button's own text, or its icon) is really seen once scrolled into view: its
   text is drawn (non-zero boxes, at least 12 px high), at least 90 % of it inside the window
   and inside every box that clips it (overflow, ``clip``, no ``clip-path``), not under another
-  element, ``visibility: visible``, at least 12 px type, and its colour, with the opacity of
-  it and its ancestors, against the background behind it at least 4.5:1 (3:1 for large text
-  and for an icon). Every control's accessible name, as Chromium computes it (its
-  accessibility tree, read over CDP), is not empty and holds the visible label's text.
+  element, ``visibility: visible``, and each of its texts (a label may hold markup) at least
+  12 px as drawn (a scaled or zoomed ancestor shrinks it), in the colour of the element that
+  holds it, with the opacity of that and its ancestors, against the background behind it at
+  least 4.5:1 (3:1 for large text and for an icon); a label without text fails. Then by
+  pixels (``drawn``): the label shown against its text made transparent (an icon: hidden)
+  must differ by that contrast on a share of its box, and the control shown against it
+  hidden on some pixels (an opacity of 0, a sheet over it that lets taps through, a filter or
+  a mask fail). Every control's accessible name, as Chromium computes it (its accessibility
+  tree, read over CDP), is not empty and holds the visible label's text.
 - ``tab_walk(page)``, at 1280 px: from the top of the page, Tab (at most once per tabbable
   element of the page, and some) reaches every control, in document order; the focused
-  control shows an indicator (an outline or a box shadow it does not have unfocused); and the
+  control shows an indicator (an outline or a box shadow it does not have unfocused), seen
+  in the pixels near it, focused against unfocused (``focus_seen``); and the
   key that operates it (an arrow on a slider or a select, Enter or Space on a button) changes
   the panel's drawing or the player's frame (the speed slider: the speed it shows), or the
-  panel's drawing says why not (a visible ``.explain`` text, as for an IK target out of
-  reach). The key's opposite puts a slider or select back.
+  panel's drawing says why it cannot (a line that names the control and says it changes
+  nothing: SAYS_WHY). The key's opposite puts a slider or select back: the picture is the
+  one before. Each control is operated twice (ROUNDS), each time required to change it.
 - ``check_touch(page)``, on the phone (touch, no mouse): every control is tapped (a slider
   away from its thumb, a select then its next option picked, a button at its centre), the
   tapped point must be on the control (not under another element), and the tap must change
-  the picture as the key does. A page with panels or players where no control was tapped
-  fails.
+  the picture as the key does, twice (a slider tapped at another point of its track). A
+  page with panels or players where no control was tapped fails.
+
+Each check also counts the controls it found against those the page's HTML declares in its
+panels and players (``declared``); a chapter's page must declare some.
 
 ``self_test(new_context)`` runs these checks on small pages, each made to fail one of them
 (see SELF_TESTS), and on a clean page that must pass them all.
 """
 
+import io
+import re
 import tempfile
+from html.parser import HTMLParser
 from pathlib import Path
 
 import matplotlib
 import matplotlib.pyplot as plt
+import numpy as np
+from PIL import Image
 
 from lib import widgets
 from lib.plotting.player import Animation, animation_html
@@ -40,6 +55,25 @@ from lib.plotting.player import Animation, animation_html
 MAX_TABS = 3000  # the Tab walk's bound, whatever the page holds
 TAP_WAIT_MS = 120
 PLAY_WAIT_MS = 4000  # how long a player that was started may take to show its next frame
+
+# Whether a panel's drawing says why a control cannot change it, so that an unchanged drawing
+# is no fault: a line at its foot that names the control (its label's words before a unit in
+# brackets) and says that it changes nothing. So do the planners' panel (lib/widgets.py
+# _bug_notes: "Bug1 senses by touch: the range R changes nothing"; "the segment to the goal is
+# free: every planner takes it") and the 3-RRR's out of reach (lib/panels/view.js: "the
+# working mode chooses among solutions: here there are none"). Any other line says nothing of
+# why: a scene's title is written on every drawing, and a target out of reach still moves
+# with its sliders (the reason in red is redrawn with it).
+SAYS_WHY = r"""
+const SAYS_UNCHANGED = /changes nothing|every planner takes it|here there are none/;
+function saysWhy(svg, label) {
+  const name = String(label || '').replace(/\[.*$/, '').trim().toLowerCase();
+  return name !== '' && [...svg.querySelectorAll('.explain text')].some(t => {
+    const said = t.textContent.toLowerCase();
+    return t.getBBox().width > 0 && SAYS_UNCHANGED.test(said) && said.includes(name);
+  });
+}
+"""
 
 # the JavaScript every evaluation below starts with
 JS = r"""
@@ -57,13 +91,13 @@ function where(c) {
     ? `panel ${n} (${root.dataset.kind}) control ${name}`
     : `player ${n} control ${name}`;
 }
+SAYS_WHY_JS
 function picture(c) {  // what a control changes: the panel's drawing, the player's frame
   const root = c.closest(ROOTS);
   if (root.matches('.book-panel')) {
     const svg = root.querySelector('svg');
-    const why = [...svg.querySelectorAll('.explain text')].filter(t =>
-      t.textContent.trim() && t.getBBox().width > 0);
-    return {shown: svg.innerHTML, explained: why.length > 0};
+    const label = c.labels && c.labels[0] ? c.labels[0].textContent : c.name;
+    return {shown: svg.innerHTML, explained: saysWhy(svg, label)};
   }
   const img = root.querySelector('img');
   const play = root.querySelector('button[data-act="play"]');
@@ -167,10 +201,15 @@ function seen(label, icon, c, note = {}) {  // why a label (text, or an icon) is
   const own = hit && (hit === label || label.contains(hit) || hit === c);
   if (!own) return `under another element (${hit ? hit.tagName.toLowerCase() + '.'
                                               + String(hit.className).split(' ')[0] : 'none'})`;
-  const bg = background(label);
-  if (bg.image) return 'on a background image, whose contrast this check cannot judge';
-  let colour, large;
+  const contrast = (colour, below) => {
+    const [a, b] = [luminance(over(colour, below)), luminance(below)];
+    return (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+  };
+  const say = (colour, below) => ` (colour rgba(${colour.map(v => +v.toFixed(2))})`
+    + ` over rgb(${below.slice(0, 3)}))`;
   if (icon) {
+    const bg = background(label);
+    if (bg.image) return 'on a background image, whose contrast this check cannot judge';
     const paint = [...label.querySelectorAll('path, rect, circle, polygon, use')].map(p => {
       const ps = getComputedStyle(p);
       const fill = ps.fill !== 'none' ? ps.fill : ps.stroke;
@@ -179,31 +218,61 @@ function seen(label, icon, c, note = {}) {  // why a label (text, or an icon) is
       return a;
     });
     if (!paint.length) return 'an icon with nothing drawn in it';
-    colour = paint.reduce((a, b) => (a[3] >= b[3] ? a : b));
-    large = true;
-  } else {
-    const sizes = [];
-    const walker = document.createTreeWalker(label, NodeFilter.SHOW_TEXT);
-    while (walker.nextNode()) {
-      if (walker.currentNode.textContent.trim())
-        sizes.push(parseFloat(getComputedStyle(walker.currentNode.parentElement).fontSize));
-    }
-    const size = Math.min(...sizes);
-    note.size = size;
-    if (size < 12) return `type of ${size} px, under 12 px`;
-    const bold = Number(s.fontWeight) >= 700;
-    large = size >= 24 || (bold && size >= 18.66);
-    colour = rgba(s.webkitTextFillColor || s.color);
-    colour[3] *= opacity(label);
+    const colour = paint.reduce((a, b) => (a[3] >= b[3] ? a : b));
+    const ratio = contrast(colour, bg.colour);
+    note.ratio = ratio;
+    if (ratio < 3) return `contrast ${ratio.toFixed(2)}:1, under 3:1` + say(colour, bg.colour);
+    return '';
   }
-  const fg = over(colour, bg.colour);
-  const [a, b] = [luminance(fg), luminance(bg.colour)];
-  const ratio = (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
-  const need = large ? 3 : 4.5;
-  note.ratio = ratio;
-  if (ratio < need) return `contrast ${ratio.toFixed(2)}:1, under ${need}:1`
-    + ` (colour rgba(${colour.map(v => +v.toFixed(2))}) over rgb(${bg.colour.slice(0, 3)}))`;
+  // a text label: each of its texts as drawn by the element that holds it (a label may hold
+  // markup: a span of its own colour, opacity or visibility), at the size it is drawn at
+  const texts = [];
+  const walker = document.createTreeWalker(label, NodeFilter.SHOW_TEXT);
+  while (walker.nextNode()) {
+    if (walker.currentNode.textContent.trim()) texts.push(walker.currentNode);
+  }
+  if (!texts.length) return 'no text in it';
+  let worst = null;
+  for (const t of texts) {
+    const holder = t.parentElement;
+    const hs = getComputedStyle(holder);
+    if (hs.visibility !== 'visible')
+      return `visibility ${hs.visibility} (on its text's ${holder.tagName.toLowerCase()})`;
+    const size = drawnSize(t, hs);
+    note.size = Math.min(note.size ?? Infinity, size);
+    if (size < 12) return `type of ${+size.toFixed(1)} px, under 12 px`;
+    const bg = background(holder);
+    if (bg.image) return 'on a background image, whose contrast this check cannot judge';
+    const colour = rgba(hs.webkitTextFillColor || hs.color);
+    colour[3] *= opacity(holder);
+    const bold = Number(hs.fontWeight) >= 700;
+    const need = size >= 24 || (bold && size >= 18.66) ? 3 : 4.5;
+    const ratio = contrast(colour, bg.colour);
+    if (!worst || ratio / need < worst.ratio / worst.need) worst = {ratio, need, colour, bg};
+  }
+  note.ratio = worst.ratio;
+  if (worst.ratio < worst.need) return `contrast ${worst.ratio.toFixed(2)}:1, under`
+    + ` ${worst.need}:1` + say(worst.colour, worst.bg.colour);
   return '';
+}
+function drawnSize(t, style) {  // the size text t is drawn at: its type's, times any scale
+  // (a transform or a zoom of an ancestor), from its height against the same text unscaled
+  const range = document.createRange();
+  range.selectNodeContents(t);
+  const rects = [...range.getClientRects()].filter(r => r.height > 0);
+  if (!rects.length) return 0;
+  const probe = document.createElement('span');
+  probe.style.cssText = 'position:absolute;left:0;top:0;visibility:hidden;white-space:pre;'
+    + 'line-height:normal;transform:none;zoom:1';
+  for (const k of ['fontFamily', 'fontSize', 'fontStyle', 'fontWeight', 'fontStretch',
+                   'fontVariant', 'letterSpacing']) probe.style[k] = style[k];
+  probe.textContent = t.textContent.trim();
+  document.documentElement.appendChild(probe);
+  range.selectNodeContents(probe);
+  const own = Math.max(...[...range.getClientRects()].map(r => r.height), 0);
+  probe.remove();
+  const size = parseFloat(style.fontSize);
+  return own > 0 ? size * Math.max(...rects.map(r => r.height)) / own : size;
 }
 function labelOf(c) {  // [element, is it an icon, its text]
   if (c.tagName === 'BUTTON') {
@@ -218,6 +287,7 @@ function labelOf(c) {  // [element, is it an icon, its text]
   return label ? [label, false, label.textContent.trim()] : [null, false, ''];
 }
 """
+JS = JS.replace("SAYS_WHY_JS", SAYS_WHY)
 
 LABELS = (
     "() => {"
@@ -238,6 +308,48 @@ LABELS = (
   return out;
 }"""
 )
+
+
+class _Declared(HTMLParser):
+    """The panels and players a page's HTML holds as it is served, and their controls."""
+
+    def __init__(self):
+        super().__init__()
+        self.roots, self.controls, self.depth = 0, 0, 0  # depth: of divs inside a root
+
+    def handle_starttag(self, tag, attrs):
+        classes = (dict(attrs).get("class") or "").split()
+        if self.depth:
+            self.depth += tag == "div"
+            self.controls += tag in ("input", "select", "button")
+        elif tag == "div" and ("book-panel" in classes or "animation" in classes):
+            self.roots, self.depth = self.roots + 1, 1
+
+    def handle_endtag(self, tag):
+        if self.depth and tag == "div":
+            self.depth -= 1
+
+
+CHAPTER = re.compile(r"/chapters/0[1-5]_[^/]*\.html$")
+
+
+def declared(page, found, what):
+    """Problems of a check that found ``found`` controls on the page: the page's own HTML
+    (its file) declares as many, in its panels and players; a chapter's page has some."""
+    url = page.url
+    if not url.startswith("file://"):
+        return []
+    source = _Declared()
+    source.feed(Path(url.removeprefix("file://").split("#")[0]).read_text(encoding="utf-8"))
+    problems = []
+    if found != source.controls:
+        problems.append(
+            f"{what} found {found} controls, the page's HTML declares {source.controls} in"
+            f" {source.roots} panels and players"
+        )
+    if CHAPTER.search(url) and not source.controls:
+        problems.append("a chapter's page without a panel or a player: no control to check")
+    return problems
 
 
 def accessible_names(page):
@@ -264,6 +376,135 @@ def _words(text):
     return " ".join(text.split()).lower()
 
 
+# ------------------------------------------------------------------ pixels
+# What the styles say is not what is drawn (a filter, a blend, a mask, an overlay that lets
+# taps through, a control of opacity 0): the drawn pixels are compared, the thing shown
+# against the thing hidden (HIDE_STYLE), where they differ by a contrast of at least...
+TEXT_CONTRAST = 4.5  # ...for a label's text: at least TEXT_INK of its boxes' area
+ICON_CONTRAST = 3.0  # ...for an icon (and large text), and for a control (its own marks)
+TEXT_INK = 0.05  # (the book's 16 px labels ink about 15 % of their boxes)
+ICON_INK = 0.06  # (the player's icons, about 20 %)
+CONTROL_INK = 40  # px: a control shows at least this many (the book's: 144 px and more)
+FOCUS_NEAR = 10  # px: a focus indicator is drawn within this distance of its control
+FOCUS_CONTRAST = 3.0  # its pixels differ this much from the unfocused ones, on at least half
+# the control's perimeter (a 1 px line along two of its sides)
+
+HIDE_STYLE = """
+[data-input-hide=text], [data-input-hide=text] *, [data-input-hide=text]::before,
+[data-input-hide=text]::after {
+  color: transparent !important; -webkit-text-fill-color: transparent !important;
+  -webkit-text-stroke-color: transparent !important; text-shadow: none !important;
+  text-decoration-color: transparent !important; caret-color: transparent !important; }
+[data-input-hide=all], [data-input-hide=all] *, [data-input-hide=all]::before,
+[data-input-hide=all]::after { visibility: hidden !important; }
+"""
+
+BOXES = (
+    "k => {"
+    + JS
+    + """
+  const c = controls()[k];
+  c.scrollIntoView({block: 'center', inline: 'nearest'});
+  const [label, icon] = labelOf(c);
+  const box = r => ({x: r.left, y: r.top, width: r.width, height: r.height});
+  let rects = [];
+  if (label && icon) rects = [label.getBoundingClientRect()];
+  else if (label) {
+    const range = document.createRange();
+    range.selectNodeContents(label);
+    rects = [...range.getClientRects()];
+  }
+  return {control: box(c.getBoundingClientRect()),
+          label: rects.filter(r => r.width > 0 && r.height > 0).map(box), icon,
+          view: {width: document.documentElement.clientWidth, height: innerHeight}};
+}"""
+)
+HIDE = (
+    "([k, what]) => {"
+    + JS
+    + """
+  const c = controls()[k];
+  const [label, icon] = labelOf(c);
+  document.querySelectorAll('[data-input-hide]').forEach(e => e.removeAttribute('data-input-hide'));
+  if (what === 'control') c.dataset.inputHide = 'all';
+  if (what === 'label' && label) label.dataset.inputHide = icon ? 'all' : 'text';
+}"""
+)
+
+
+def _union(boxes, view, margin=0):
+    """The box around ``boxes`` (x, y, width, height), ``margin`` wider, inside the window."""
+    x0 = max(0, min(b["x"] for b in boxes) - margin)
+    y0 = max(0, min(b["y"] for b in boxes) - margin)
+    x1 = min(view["width"], max(b["x"] + b["width"] for b in boxes) + margin)
+    y1 = min(view["height"], max(b["y"] + b["height"] for b in boxes) + margin)
+    if x1 - x0 < 1 or y1 - y0 < 1:
+        return None
+    return {"x": x0, "y": y0, "width": x1 - x0, "height": y1 - y0}
+
+
+def _shot(page, clip):
+    """The window's pixels in ``clip``, one per CSS pixel, as an array of luminances."""
+    png = page.screenshot(clip=clip, scale="css", animations="disabled", caret="hide")
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float) / 255
+    linear = np.where(rgb <= 0.03928, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    return linear @ np.array([0.2126, 0.7152, 0.0722])
+
+
+def _contrast(a, b):
+    """The contrast of each pixel of one shot against the same pixel of another."""
+    h, w = min(a.shape[0], b.shape[0]), min(a.shape[1], b.shape[1])
+    a, b = a[:h, :w], b[:h, :w]
+    return (np.maximum(a, b) + 0.05) / (np.minimum(a, b) + 0.05)
+
+
+def _inside(contrast, clip, boxes):
+    """A mask of the pixels of ``contrast`` (a shot of ``clip``) inside any of ``boxes``."""
+    mask = np.zeros(contrast.shape, dtype=bool)
+    for b in boxes:
+        x0, y0 = round(b["x"] - clip["x"]), round(b["y"] - clip["y"])
+        x1, y1 = round(b["x"] + b["width"] - clip["x"]), round(b["y"] + b["height"] - clip["y"])
+        mask[max(0, y0) : max(0, y1), max(0, x0) : max(0, x1)] = True
+    return mask
+
+
+def drawn(page, k):
+    """Control k and its label as drawn: (why the control is not seen or '', why its label is
+    not seen or '', the share of the label's boxes its text inks)."""
+    boxes = page.evaluate(BOXES, k)
+    clip = _union([boxes["control"], *boxes["label"]], boxes["view"], 2)
+    if clip is None:
+        return "it is not in the window", "", None
+    shown = _shot(page, clip)
+    page.evaluate(HIDE, [k, "control"])
+    without = _shot(page, clip)
+    page.evaluate(HIDE, [k, "label"])
+    unlabelled = _shot(page, clip)
+    page.evaluate(HIDE, [k, ""])
+    marks = _contrast(shown, without) >= ICON_CONTRAST
+    marks &= _inside(marks, clip, [boxes["control"]])
+    control = ""
+    if marks.sum() < CONTROL_INK:
+        control = (
+            f"only {int(marks.sum())} of its pixels are drawn apart from what is behind it"
+            f" (contrast {ICON_CONTRAST:g}:1), fewer than {CONTROL_INK}"
+        )
+    if not boxes["label"]:
+        return control, "", None
+    need = ICON_CONTRAST if boxes["icon"] else TEXT_CONTRAST
+    least = ICON_INK if boxes["icon"] else TEXT_INK
+    area = _inside(shown, clip, boxes["label"])
+    ink = (_contrast(shown, unlabelled) >= need) & area[: shown.shape[0], : shown.shape[1]]
+    share = float(ink.sum() / max(area.sum(), 1))
+    label = ""
+    if share < least:
+        label = (
+            f"its pixels stand apart from what is behind them (contrast {need:g}:1) on"
+            f" {100 * share:.1f} % of its box, under {100 * least:g} %"
+        )
+    return control, label, share
+
+
 def labels(page, size):
     """Every control's label seen, and its accessible name holding it: (report, problems);
     the report counts the controls and gives the least contrast and the smallest type of
@@ -271,6 +512,17 @@ def labels(page, size):
     found = page.evaluate(LABELS)
     names = accessible_names(page)
     problems = []
+    style = page.add_style_tag(content=HIDE_STYLE)
+    try:
+        pixels = [drawn(page, k) for k in range(len(found))]
+    finally:
+        style.evaluate("s => s.remove()")
+        page.evaluate("() => window.scrollTo(0, 0)")
+    inks = [
+        share
+        for (_, _, share), c in zip(pixels, found, strict=True)
+        if share is not None and not c["icon"]
+    ]
     texts = [c["ratio"] for c in found if "ratio" in c and not c["icon"]]
     icons = [c["ratio"] for c in found if "ratio" in c and c["icon"]]
     sizes = [c["size"] for c in found if "size" in c]
@@ -279,15 +531,21 @@ def labels(page, size):
         "least_contrast": round(min(texts), 2) if texts else None,
         "least_icon_contrast": round(min(icons), 2) if icons else None,
         "smallest_type_px": min(sizes) if sizes else None,
+        "least_ink": round(min(inks), 3) if inks else None,
     }
+    problems += declared(page, len(found), f"the labels' check at {size}")
     if len(names) != len(found):
-        return report, [
+        return report, problems + [
             f"{len(found)} controls in the page, {len(names)} in its accessibility tree"
         ]
-    for c, name in zip(found, names, strict=True):
+    for c, name, (control, label, _) in zip(found, names, pixels, strict=True):
+        thing = "icon" if c["icon"] else f"label {c['text']!r}"
         if c["why"]:
-            thing = "icon" if c["icon"] else f"label {c['text']!r}"
             problems.append(f"{c['where']}: its {thing} is not seen at {size}: {c['why']}")
+        elif label:
+            problems.append(f"{c['where']}: its {thing} is not seen at {size}: {label}")
+        if control:
+            problems.append(f"{c['where']}: the control itself is not seen at {size}: {control}")
         if not name.strip():
             problems.append(f"{c['where']}: its accessible name is empty")
         elif c["text"] and _words(c["text"]) not in _words(name):
@@ -388,12 +646,18 @@ WALK_END = """() => {
 
 
 def _changed(before, after):
-    """Whether a control's key or tap changed its picture, or the picture says why not."""
+    """Whether a control's key or tap changed its picture (the drawing's markup, its lines of
+    explanation among it), or, unchanged, the drawing says why this control cannot change it
+    (SAYS_WHY): any lines of explanation are not enough, a scene writes its title on each."""
     return after["shown"] != before["shown"] or (before["explained"] and after["explained"])
 
 
+ROUNDS = 2  # each control is operated this many times, each time required to change the picture
+
+
 def _operate(page, k, info, act_on, how):
-    """Operate control k (``act_on(step)`` presses its key or taps it); a problem or None."""
+    """Operate control k (``act_on(step)`` presses its key or taps it); a problem or None.
+    Where ``act_on("back")`` presses the opposite key, the picture must be put back."""
     before = info["before"]
     act_on("key")
     if info["act"] == "play":  # playing: the frames move on by themselves, and it pauses
@@ -415,11 +679,71 @@ def _operate(page, k, info, act_on, how):
         return None
     page.wait_for_timeout(20)
     after = page.evaluate(PICTURE, k)
-    act_on("back")
     if not _changed(before, after):
+        act_on("back")
         thing = "frame" if info["act"] else "picture"
         return f"{info['where']}: {how} changed nothing (its {thing} is the same)"
+    if act_on("back"):
+        page.wait_for_timeout(20)
+        back = page.evaluate(PICTURE, k)
+        if back["shown"] != before["shown"]:
+            return (
+                f"{info['where']}: {how} then its opposite ({info['back']}) did not put the"
+                " picture back"
+            )
     return None
+
+
+def _operate_twice(page, k, act_on, how):
+    """Control k operated ROUNDS times, its state got ready each time (PREPARE): every time
+    must change the picture (a control that works once fails). The problem or None."""
+    for turn in range(ROUNDS):
+        info = page.evaluate(PREPARE, k)
+        found = _operate(
+            page,
+            k,
+            info,
+            lambda step, info=info, turn=turn: act_on(step, info, turn),
+            how + (f" (time {turn + 1} of {ROUNDS})" if turn else ""),
+        )
+        if found:
+            return found
+    return None
+
+
+FOCUS_BOX = """() => {
+  const r = document.activeElement.getBoundingClientRect();
+  return {control: {x: r.left, y: r.top, width: r.width, height: r.height},
+          view: {width: document.documentElement.clientWidth, height: innerHeight}};
+}"""
+
+
+def focus_seen(page):
+    """Why the focused control's focus indicator is not seen, or '': the window within
+    FOCUS_NEAR px of the control, focused and not, must differ by FOCUS_CONTRAST on at least
+    half the control's perimeter of pixels (an outline of 1 px along two sides). An outline
+    too thin, too faint, too far, or clipped away fails, as no style tells."""
+    boxes = page.evaluate(FOCUS_BOX)
+    clip = _union([boxes["control"]], boxes["view"], FOCUS_NEAR)
+    if clip is None:
+        return "it is not in the window when focused"
+    focused = _shot(page, clip)
+    page.evaluate(
+        "() => { window.__inputFocused = document.activeElement; document.activeElement.blur(); }"
+    )
+    unfocused = _shot(page, clip)
+    page.evaluate(
+        "() => { window.__inputFocused.focus({preventScroll: true});"
+        " delete window.__inputFocused; }"
+    )
+    changed = int((_contrast(focused, unfocused) >= FOCUS_CONTRAST).sum())
+    need = round(boxes["control"]["width"] + boxes["control"]["height"])
+    if changed < need:
+        return (
+            f"{changed} pixels within {FOCUS_NEAR} px of it change by {FOCUS_CONTRAST:g}:1 when"
+            f" it is focused, fewer than {need} (half its perimeter)"
+        )
+    return ""
 
 
 def tab_walk(page):
@@ -446,15 +770,21 @@ def tab_walk(page):
                 f"{at['where']}: no visible focus indicator when reached by Tab"
                 f" (focused {at['style']!r}, unfocused {at['unfocused']!r})"
             )
-        info = page.evaluate(PREPARE, k)
+        else:
+            unseen = focus_seen(page)
+            if unseen:
+                problems.append(f"{at['where']}: its focus indicator is not seen: {unseen}")
 
-        def press(step, info=info):
+        def press(step, info, turn):
             if step == "key" or step == "again":
                 page.keyboard.press("Space" if step == "again" else info["key"])
             elif info.get("back"):
                 page.keyboard.press(info["back"])
+                return True
+            return False
 
-        found = _operate(page, k, info, press, f"its key ({info['key']})")
+        key = page.evaluate(PREPARE, k)["key"]
+        found = _operate_twice(page, k, press, f"its key ({key})")
         if found:
             problems.append(found)
     missing = page.evaluate(
@@ -462,6 +792,7 @@ def tab_walk(page):
         [k for k in range(n) if k not in reached],
     )
     problems += [f"{m}: unreachable by Tab ({presses} presses from the top)" for m in missing]
+    problems += declared(page, n, "the Tab walk")
     page.evaluate(WALK_END)
     return {"controls": n, "tabbed": len(reached), "presses": presses}, problems
 
@@ -501,21 +832,30 @@ def check_touch(page):
         "() => {" + JS + "; return [controls().length, document.querySelectorAll(ROOTS).length]; }"
     )
     problems, tapped = [], 0
-    for k in range(n):
-        info = page.evaluate(PREPARE, k)
-        x = None
+
+    def point_for(k, info):
+        x = None  # a slider away from its thumb: another point of its track each time
         if info["tag"] == "input" and info["type"] == "range":
             x = 0.15 if info["frac"] > 0.5 else 0.85
-        point = page.evaluate(TAP_POINT, [k, x, 0.5])
+        return page.evaluate(TAP_POINT, [k, x, 0.5])
+
+    for k in range(n):
+        info = page.evaluate(PREPARE, k)
+        point = point_for(k, info)
         if point.get("why"):
             problems.append(f"{info['where']}: cannot be tapped: {point['why']}")
             continue
         tapped += 1
+        at = {}
 
-        def tap(step, info=info, point=point, k=k):
+        def tap(step, info, turn, k=k, at=at):
             if step == "back":
-                return
-            page.touchscreen.tap(point["x"], point["y"])
+                return False
+            if step == "key":
+                at.update(point_for(k, info))
+            if at.get("why"):
+                return False  # the picture stays the same: reported as such
+            page.touchscreen.tap(at["x"], at["y"])
             page.wait_for_timeout(TAP_WAIT_MS)
             if info["tag"] == "select" and step == "key":
                 # a tap opens the phone's own list of options, which a page cannot reach;
@@ -526,10 +866,12 @@ def check_touch(page):
                     control.select_option(info["next"])
                 else:
                     problems.append(f"{info['where']}: a tap did not focus it")
+            return False
 
-        found = _operate(page, k, info, tap, "a tap")
+        found = _operate_twice(page, k, tap, "a tap")
         if found:
             problems.append(found)
+    problems += declared(page, n, "the touch check")
     if roots and not tapped:
         problems.append(
             f"none of the page's {n} controls of {roots} panels and players could be tapped"
@@ -543,8 +885,37 @@ def check_touch(page):
 # (what is added to the clean page, where it is checked, what must be reported).
 
 LABEL_AT = ("labels 1280", "labels 390")
-SELF_TESTS = {
-    "clean": ("", ("labels 1280", "labels 390", "tab", "touch"), None),
+EVERY_RUN = ("labels 1280", "labels 390", "tab", "touch")
+SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_test_parts)
+    "clean": ("", EVERY_RUN, None),
+    "clean-scenes": ("", EVERY_RUN, None, "scenes"),
+    "scenes-dead": (  # each scene writes its title: an explanation, but of nothing
+        "<script>document.querySelector('.book-panel').addEventListener('input',"
+        " e => e.stopImmediatePropagation(), true)</script>",
+        ("tab", "touch"),
+        "changed nothing",
+        "scenes",
+    ),
+    "tab-back-key-dead": (
+        "<script>document.querySelector('.book-panel input[name=x]').addEventListener("
+        "'keydown', e => { if (e.key === 'ArrowLeft') e.preventDefault(); })</script>",
+        ("tab",),
+        "did not put the picture back",
+    ),
+    "works-once": (
+        "<script>let used = false; document.querySelector('.book-panel').addEventListener("
+        "'input', e => { if (e.target.name === 'x') { if (used) e.stopImmediatePropagation();"
+        " used = true; } }, true)</script>",
+        ("touch",),
+        "(time 2 of 2) changed nothing",
+    ),
+    "button-works-once": (
+        "<script>let n = 0; document.querySelector('.book-player button[data-act=next]')"
+        ".addEventListener('click', e => { if (n++) e.stopImmediatePropagation(); }, true)"
+        "</script>",
+        ("tab", "touch"),
+        "(time 2 of 2) changed nothing",
+    ),
     "label-sr-only": (
         "<style>.book-panel label[for$='-x']{position:absolute;width:1px;height:1px;padding:0;"
         "margin:-1px;overflow:hidden;clip:rect(0,0,0,0);white-space:nowrap;border:0}</style>",
@@ -585,6 +956,65 @@ SELF_TESTS = {
         "<style>.book-player label[for$='-speed']{font-size:11px}</style>",
         LABEL_AT,
         "type of 11 px, under 12 px",
+    ),
+    "label-scaled-panel": (  # every label drawn at 0.7 of its 16 px type: 11.2 px
+        "<style>.book-panel .panel-controls{transform:scale(.7);transform-origin:0 0}</style>",
+        LABEL_AT,
+        "type of 11.2 px, under 12 px",
+    ),
+    "label-zoomed-panel": (
+        "<style>.book-panel .panel-controls{zoom:.7}</style>",
+        LABEL_AT,
+        "under 12 px",
+    ),
+    "label-span-faint": (  # the label's own colour is black, its text's is not
+        "<script>document.querySelectorAll('.book-panel label').forEach(l => {"
+        "l.innerHTML = '<span style=\"color:#e8e8e8\">' + l.textContent + '</span>'; })"
+        "</script>",
+        LABEL_AT,
+        "under 4.5:1",
+    ),
+    "label-span-opacity-0": (
+        "<script>document.querySelectorAll('.book-panel label').forEach(l => {"
+        "l.innerHTML = '<span style=\"opacity:0\">' + l.textContent + '</span>'; })"
+        "</script>",
+        LABEL_AT,
+        "contrast 1.00:1",
+    ),
+    "label-no-text": (  # a box of its own size, and no text in it
+        "<script>const l = document.querySelector('.book-panel label[for$=\"-x\"]');"
+        "l.dataset.t = l.textContent; l.innerHTML = '<span style=\"display:inline-block;"
+        "width:4em;height:1.2em\"></span>'; document.querySelector('.book-panel input[name=x]')"
+        ".setAttribute('aria-label', l.dataset.t);</script>",
+        ("labels 1280",),
+        "no text",
+    ),
+    "control-opacity-0": (
+        "<style>.book-panel input[name=x]{opacity:0}</style>",
+        LABEL_AT,
+        "the control itself is not seen",
+    ),
+    "control-under-overlay": (  # a white sheet over the controls, that lets taps through
+        "<style>.book-panel .panel-controls{position:relative}.book-panel .panel-controls::after"
+        "{content:'';position:absolute;inset:0;background:#fff;pointer-events:none}</style>",
+        LABEL_AT,
+        "the control itself is not seen",
+    ),
+    "label-blurred": (
+        "<style>.book-panel label[for$='-x']{filter:blur(6px)}</style>",
+        LABEL_AT,
+        "its pixels stand apart from what is behind them",
+    ),
+    "label-masked": (
+        "<style>.book-panel label[for$='-x']{-webkit-mask-image:linear-gradient(transparent,"
+        "transparent);mask-image:linear-gradient(transparent,transparent)}</style>",
+        LABEL_AT,
+        "its pixels stand apart from what is behind them",
+    ),
+    "icon-path-shrunk": (
+        "<style>.book-player button[data-act=next] svg path{transform:scale(.08)}</style>",
+        LABEL_AT,
+        "its icon is not seen",
     ),
     "label-shrunk": (
         "<style>.book-panel label[for$='-x']{display:inline-block;transform:scale(.5)}</style>",
@@ -646,6 +1076,43 @@ SELF_TESTS = {
         ("tab",),
         "no visible focus indicator",
     ),
+    "focus-white": (  # an outline, white on a white page
+        "<style>.book-panel input:focus-visible,.book-panel select:focus-visible"
+        "{outline:3px solid #fff!important}</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-faint": (
+        "<style>.book-panel input:focus-visible,.book-panel select:focus-visible"
+        "{outline:3px solid rgba(0,0,0,.02)!important}</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-far": (
+        "<style>.book-panel input:focus-visible,.book-panel select:focus-visible"
+        "{outline:3px solid #000!important;outline-offset:3000px}</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-shadow-transparent": (
+        "<style>.book-panel input,.book-panel select{outline:none!important}"
+        ".book-panel input:focus,.book-panel select:focus{box-shadow:0 0 0 3px transparent}"
+        "</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "focus-clipped": (
+        "<style>.book-panel .panel-control{overflow:hidden}.book-panel input:focus-visible,"
+        ".book-panel select:focus-visible{outline:2px solid #000!important;outline-offset:3px}"
+        "</style>",
+        ("tab",),
+        "its focus indicator is not seen",
+    ),
+    "player-removed": (  # the page's HTML holds a player the page does not show
+        "<script>document.querySelector('div.animation').remove()</script>",
+        EVERY_RUN,
+        "the page's HTML declares 11 in 2 panels and players",
+    ),
     "tab-slider-inert": (
         "<script>document.querySelector('.book-panel input[name=alpha]')"
         ".addEventListener('keydown', e => e.preventDefault())</script>",
@@ -704,7 +1171,24 @@ def _self_test_parts():
         "panel": panel,
         "player": animation_html(anim).data,
         "script": widgets.front_end_script(),
+        "scenes": _scenes_panel(),
     }
+
+
+def _scenes_panel():
+    """A panel of precomputed scenes (as the planners' panel of chapter 5): two menus, a dot
+    that each moves, and a title written at the drawing's foot on every scene."""
+    controls = [
+        widgets.Control("world", "world", "one", kind="select", options=("one", "two", "three")),
+        widgets.Control("planner", "planner", "slow", kind="select", options=("slow", "fast")),
+    ]
+
+    def scene(world, planner):
+        x = ("one", "two", "three").index(world) + (0.5 if planner == "fast" else 0.0)
+        dot = [{"kind": "points", "points": [[x, 1.0]], "fill": "#000", "size": 4}]
+        return [dot], f"{planner} in world {world}", [f"{planner}: reached in world {world}"]
+
+    return widgets.scene_panel(controls, scene, "A dot in a chosen world", (-0.5, 3.5, 0, 2))
 
 
 def _run_check(new_context, path, run):
@@ -732,9 +1216,11 @@ def self_test(new_context):
     parts = _self_test_parts()
     lines, ok = [], True
     with tempfile.TemporaryDirectory() as tmp:
-        for name, (fault, runs, want) in SELF_TESTS.items():
+        for name, (fault, runs, want, *panel) in SELF_TESTS.items():
             path = Path(tmp) / f"{name}.html"
-            path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **parts))
+            page_parts = {**parts, "panel": parts[panel[0]] if panel else parts["panel"]}
+            del page_parts["scenes"]
+            path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **page_parts))
             for run in runs:
                 found = _run_check(new_context, path, run)
                 good = any(want in f for f in found) if want else not found
