@@ -34,6 +34,7 @@ Usage: python tests/browser.py [BUILD_DIR]   (default book/_build/html)
 import json
 import os
 import re
+import socket
 import sys
 import tempfile
 from pathlib import Path
@@ -57,6 +58,11 @@ ARGS = [
     "--no-first-run",
     "--disable-quic",
     "--host-resolver-rules=MAP * ~NOTFOUND",
+    # WebRTC opens its own UDP sockets, which neither the routes nor the host rules see: with
+    # no proxy this policy leaves it no socket at all (no ICE candidate, no STUN packet, as
+    # the self-test's page proves). Chromium reads the first name; older builds the second.
+    "--webrtc-ip-handling-policy=disable_non_proxied_udp",
+    "--force-webrtc-ip-handling-policy=disable_non_proxied_udp",
 ]
 # the widget manager's scripts, which no page may ask for (the book does not ship them)
 WIDGET_MANAGER = ("require.js", "embed-amd.js", "@jupyter-widgets/", "jsdeps/")
@@ -177,12 +183,14 @@ PHONE = {
 # may not scroll sideways.
 
 AXE_IMPACTS = ("critical", "serious")
-# On the phone axe runs its WCAG rules (A and AA) without the two that judge colours, which do
-# not change with the width and were checked at 1280 px; on the long chapters they are most of
-# axe's time.
-AXE_PHONE = {
-    "runOnly": {"type": "tag", "values": ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"]},
-    "rules": {"color-contrast": {"enabled": False}, "link-in-text-block": {"enabled": False}},
+# The same rules at both widths: all of axe's (WCAG A and AA, and its best practices, colour
+# contrast among them). axe enters every frame of the page (its copy is injected into each
+# first) and the rule frame-tested is made a violation: a frame that did not answer, whose
+# content axe thus could not read, fails the page; so does a frame axe could not be put into.
+AXE_OPTIONS = {
+    "iframes": True,
+    "frameWaitTime": 10_000,
+    "checks": {"frame-tested": {"options": {"isViolation": True}}},
 }
 # preload: false keeps axe from fetching the page's stylesheets by XMLHttpRequest, which a
 # file:// page refuses (a console error and failed requests that would fail every page); the
@@ -194,11 +202,39 @@ AXE_RUN = """async options => {
 }"""
 
 
-def run_axe(page, axe, options=None):
-    """Every axe violation on the page as it stands: id, impact, help, target selectors."""
-    if not page.evaluate("() => !!window.axe"):
-        page.add_script_tag(content=axe)
-    return page.evaluate(AXE_RUN, options or {})
+# A file:// page's origin is "null", to which axe sends no message: each copy is told to
+# talk to its frames and its parent whatever their origin (the pages are the book's own
+# files, offline).
+AXE_FRAMES = """() => {
+  if (!window.axe) return false;
+  axe.configure({allowedOrigins: ['<unsafe_all_origins>']});
+  return true;
+}"""
+
+
+def run_axe(page, axe):
+    """Every axe violation on the page and in its frames as they stand: id, impact, help,
+    target selectors (a frame's nodes are named through it)."""
+    unreached = []
+    for frame in page.frames:
+        try:
+            if not frame.evaluate("() => !!window.axe"):
+                frame.add_script_tag(content=axe)
+            if not frame.evaluate(AXE_FRAMES):
+                raise PlaywrightError("axe did not load")
+        except PlaywrightError as e:
+            unreached.append(f"{frame.url[:60]} ({str(e).splitlines()[0][:60]})")
+    violations = page.evaluate(AXE_RUN, AXE_OPTIONS)
+    if unreached:  # axe itself names them frame-tested too, when it waited for them in vain
+        violations.append(
+            {
+                "id": "frame-not-audited",
+                "impact": "critical",
+                "help": "axe could not be put into the frame",
+                "targets": unreached,
+            }
+        )
+    return violations
 
 
 def axe_problems(violations, size):
@@ -210,58 +246,145 @@ def axe_problems(violations, size):
     ]
 
 
-# the blocks that must fit their column: code, outputs, tables, images, figures, panels and
-# players. One overflows when it scrolls inside itself (scrollWidth > clientWidth) or reaches
-# past the right edge of the article.
-# A display equation may scroll sideways in its own box (the book's CSS gives it one): a
-# matrix cannot be narrower than its columns. It counts only when it reaches past the column;
-# the report says how many scroll.
+# The blocks that must fit their column: code, outputs, tables, images, figures, panels,
+# players, admonitions and inline math. One overflows when it reaches past the right edge of
+# the article. Beyond those, every box in the article is read (MathJax's and SVG's insides
+# only as the box around them):
+# - one that scrolls inside itself (overflow auto or scroll, scrollWidth > clientWidth or
+#   scrollHeight > clientHeight) fails the page, with two exceptions, both on the phone only
+#   and both counted in the report: a display equation in its own box (the book's CSS gives
+#   it one; a matrix cannot be narrower than its columns) may scroll sideways, and so may the
+#   theme's box around a table of many columns when that box itself fits the column;
+# - one that clips (overflow hidden or clip) fails the page when what it draws (its text, its
+#   leaves, and the boxes of the clipping or replaced elements inside it) reaches past its
+#   padding box on a clipped axis by more than a pixel. Visually hidden text (clip or
+#   clip-path, the screen readers' copy of each formula among it) is not drawn, so not read.
+# Outside the article (the header, the sidebars, the footer) every shown box must lie within
+# the window's width and may not scroll or clip sideways (a sidebar may scroll up and down).
 BLOCKS = (
-    "div.highlight pre, .cell_output, table, img, figure, .book-panel, div.animation, .book-player"
+    "div.highlight pre, .cell_output, .output, pre, table, img, figure, .book-panel,"
+    " div.animation, .book-player, .admonition, span.math"
 )
-EQUATIONS = "mjx-container[display=true]"
-OVERFLOW = """([blocks, equations]) => {
+EQUATIONS = "mjx-container[display=true], div.math"
+TABLE_BOX = ".pst-scrollable-table-container"
+OVERFLOW = """([blocks, equations, tableBox, phone]) => {
   const article = document.querySelector('article') || document.body;
   const right = article.getBoundingClientRect().right;
-  const out = [];
+  const width = document.documentElement.clientWidth;
+  const out = [], outside = [];
   let scrolling = 0, tables = 0;
-  for (const el of article.querySelectorAll(blocks + ', ' + equations)) {
-    if (!el.getClientRects().length || !el.offsetWidth) continue;  // hidden
+  const hidden = (el, cs) => cs.display === 'none' || cs.visibility === 'hidden'
+    || cs.clip !== 'auto' || cs.clipPath !== 'none' || Number(cs.opacity) === 0;
+  const replaced = el => /^(IMG|SVG|CANVAS|VIDEO|IFRAME|INPUT|SELECT|TEXTAREA|BUTTON|svg)$/
+    .test(el.tagName);
+  // what el draws, as one rectangle: text, leaves, and the box of each clipping or replaced
+  // element inside it (what that one hides is its own check)
+  const ink = el => {
+    let l = Infinity, r = -Infinity, t = Infinity, b = -Infinity;
+    const add = rects => { for (const q of rects) if (q.width > 0 || q.height > 0) {
+      l = Math.min(l, q.left); r = Math.max(r, q.right);
+      t = Math.min(t, q.top); b = Math.max(b, q.bottom); } };
+    const visit = node => {
+      for (const c of node.childNodes) {
+        if (c.nodeType === 3) {
+          if (!c.textContent.trim()) continue;
+          const range = document.createRange();
+          range.selectNodeContents(c);
+          add(range.getClientRects());
+        } else if (c.nodeType === 1) {
+          const cs = getComputedStyle(c);
+          if (hidden(c, cs)) continue;
+          if (replaced(c) || cs.overflowX !== 'visible' || cs.overflowY !== 'visible'
+              || !c.firstElementChild && !c.textContent.trim()) add(c.getClientRects());
+          else visit(c);
+        }
+      }
+    };
+    visit(el);
+    return {l, r, t, b};
+  };
+  const name = el => {
+    const cls = (el.className && el.className.baseVal === undefined) ? el.className : '';
+    const where = el.closest('section[id]');
+    return {tag: el.tagName.toLowerCase(), cls: String(cls).split(' ')[0],
+            section: where ? where.id : ''};
+  };
+  const shown = el => el.getClientRects().length && el.offsetWidth !== 0
+    && el.checkVisibility({visibilityProperty: true, opacityProperty: true});
+  // one box's faults: [how, by how many px] or null
+  const faults = (el, cs, inArticle) => {
+    const found = [];
+    const sx = el.scrollWidth - el.clientWidth, sy = el.scrollHeight - el.clientHeight;
+    const scrollX = /auto|scroll/.test(cs.overflowX), scrollY = /auto|scroll/.test(cs.overflowY);
+    if (scrollX && sx > 1) found.push(['scrolls sideways', sx]);
+    if (scrollY && sy > 1 && inArticle) found.push(['scrolls up and down', sy]);
+    const clipX = /hidden|clip/.test(cs.overflowX), clipY = /hidden|clip/.test(cs.overflowY);
+    if ((clipX || clipY && inArticle) && el.clientWidth > 1 && el.clientHeight > 1) {
+      const box = el.getBoundingClientRect();
+      const left = box.left + el.clientLeft, top = box.top + el.clientTop;
+      const i = ink(el);
+      const past = clipX ? Math.max(left - i.l, i.r - left - el.clientWidth) : 0;
+      const below = clipY && inArticle ? Math.max(top - i.t, i.b - top - el.clientHeight) : 0;
+      const by = Math.max(past, below);
+      if (i.l !== Infinity && by > 1) found.push(['clipped', by]);
+    }
+    return found;
+  };
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_ELEMENT);
+  for (let el = walker.nextNode(); el; el = walker.nextNode()) {
+    const inside = el.parentElement && el.parentElement.closest('mjx-container, svg');
+    if (inside) continue;
+    const cs = getComputedStyle(el);
+    if (cs.display === 'none' || !shown(el)) continue;
+    const inArticle = article.contains(el);
     const r = el.getBoundingClientRect();
-    let inner = el.scrollWidth - el.clientWidth;
-    const past = r.right - right;
-    if (el.matches(equations) && inner > 1) { scrolling += 1; inner = 0; }
-    // a table in the theme's scrolling box that itself fits the column scrolls there
-    const box = el.matches('table') && el.parentElement.closest('.pst-scrollable-table-container');
-    if (box && (inner > 1 || past > 1) && box.getBoundingClientRect().right - right <= 1) {
-      tables += 1;
+    if (!inArticle) {
+      if (el.contains(article)) continue;  // the page's frame around the article
+      const found = faults(el, cs, false);
+      if (r.left < -1 || r.right > width + 1)
+        found.push(['past the window', Math.round(Math.max(-r.left, r.right - width))]);
+      for (const [how, by] of found) outside.push({...name(el), how, by: Math.round(by)});
       continue;
     }
-    if (inner > 1 || past > 1) {
-      const cls = (el.className && el.className.baseVal === undefined) ? el.className : '';
-      const where = el.closest('section[id]');
-      out.push({tag: el.tagName.toLowerCase(), cls: String(cls).split(' ')[0],
-        section: where ? where.id : '', by: Math.round(Math.max(inner, past))});
+    const found = faults(el, cs, true);
+    const past = r.right - right;
+    if (el.matches(blocks) && past > 1) found.push(['past the column', past]);
+    const kept = [];
+    for (const f of found) {
+      if (f[0] === 'scrolls sideways' && el.matches(equations) && phone) {
+        scrolling += 1;
+        continue;
+      }
+      // the theme's box around a wide table: it fits the column and scrolls on the phone
+      if (f[0] === 'scrolls sideways' && el.matches(tableBox) && r.right - right <= 1) {
+        tables += 1;  // a fault on the laptop's width: overflow_problems names it
+        continue;
+      }
+      if (f[0] === 'past the column' && el.matches('table') && el.parentElement.closest(tableBox))
+        continue;  // inside the box just judged
+      kept.push(f);
     }
+    for (const [how, by] of kept) out.push({...name(el), how, by: Math.round(by)});
   }
   const doc = document.scrollingElement;
   // a phone zooms out to show a page wider than itself, and innerWidth then grows with the
   // page: the layout viewport's width (documentElement.clientWidth) is the screen's
-  return {blocks: out, scrolling_equations: scrolling, scrolling_tables: tables,
-          scroll_width: doc.scrollWidth,
-          inner_width: Math.min(window.innerWidth, document.documentElement.clientWidth)};
+  return {blocks: out, outside: outside, scrolling_equations: scrolling,
+          scrolling_tables: tables, scroll_width: doc.scrollWidth,
+          inner_width: Math.min(window.innerWidth, width)};
 }"""
 
 
-def overflowing(page):
-    return page.evaluate(OVERFLOW, [BLOCKS, EQUATIONS])
+def overflowing(page, phone=False):
+    return page.evaluate(OVERFLOW, [BLOCKS, EQUATIONS, TABLE_BOX, phone])
 
 
 def overflow_counts(found):
     counts = {}
-    for b in found["blocks"]:
+    for b in found["blocks"] + found.get("outside", []):
         kind = "code" if b["tag"] == "pre" else b["cls"] or b["tag"]
-        counts[kind] = counts.get(kind, 0) + 1
+        key = f"{kind} {b['how']}"
+        counts[key] = counts.get(key, 0) + 1
     return counts
 
 
@@ -276,21 +399,47 @@ def overflow_problems(found, size, sideways=False):
             f"scrolls sideways at {size}: {found['scroll_width']} px wide in a"
             f" {found['inner_width']} px window"
         )
-    if found["blocks"]:
-        widest = sorted(found["blocks"], key=lambda b: -b["by"])[:3]
-        problems.append(
-            f"{len(found['blocks'])} blocks wider than their column at {size}"
-            f" ({overflow_counts(found)}); widest: "
-            + ", ".join(f"{b['tag']}.{b['cls']} in #{b['section']} by {b['by']} px" for b in widest)
-        )
+    for where, blocks in (("in the article", found["blocks"]), ("outside it", found["outside"])):
+        if blocks:
+            widest = sorted(blocks, key=lambda b: -b["by"])[:3]
+            problems.append(
+                f"{len(blocks)} blocks wider than their column or clipped {where} at {size}"
+                f" ({overflow_counts({'blocks': blocks})}); widest: "
+                + ", ".join(
+                    f"{b['tag']}.{b['cls']} in #{b['section']} {b['how']} by {b['by']} px"
+                    for b in widest
+                )
+            )
     return problems
 
 
+# every worked solution still closed is opened (one already open is left so); the counts
 OPEN_SOLUTIONS = """async () => {
-  document.querySelectorAll('div.solution.dropdown').forEach(b =>
-    (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click());
+  const shown = el => el && el.getClientRects().length > 0 && el.offsetHeight > 0;
+  const blocks = [...document.querySelectorAll('div.solution.dropdown')];
+  for (const b of blocks) if (!shown(b.querySelector('section')))
+    (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click();
   await new Promise(r => setTimeout(r, 500));
+  return {solutions: blocks.length,
+          open: blocks.filter(b => shown(b.querySelector('section'))).length};
 }"""
+OPEN = "with the solutions open"
+
+
+def axe_with_solutions_open(page, axe, size):
+    """Open every worked solution and run axe again: what a closed one holds is audited too.
+    The violations (None on a page without solutions) and the problems."""
+    opened = page.evaluate(OPEN_SOLUTIONS)
+    if not opened["solutions"]:
+        return None, []
+    problems = []
+    if opened["open"] < opened["solutions"]:
+        problems.append(
+            f"{opened['solutions'] - opened['open']} of {opened['solutions']} solutions"
+            f" still closed for axe at {size}"
+        )
+    violations = run_axe(page, axe)
+    return violations, problems + axe_problems(violations, f"{size} {OPEN}")
 
 
 def check_phone(browser, path, axe, shots, name):
@@ -307,18 +456,20 @@ def check_phone(browser, path, axe, shots, name):
             pass
         page.wait_for_load_state("load")  # a page that redirects (index.html) has moved on
         settle(page, errors)
-        violations = run_axe(page, axe, AXE_PHONE)
+        violations = run_axe(page, axe)
         page.screenshot(path=shots / f"{name}_phone.png")
         touched, touch_problems = check_touch(page)
-        page.evaluate(OPEN_SOLUTIONS)
-        found = overflowing(page)
+        violations_open, open_problems = axe_with_solutions_open(page, axe, "390x844")
+        found = overflowing(page, phone=True)
     except PlaywrightError as e:  # reported as the page's failure, not the run's end
         context.close()
         first = str(e).splitlines()[0]
         return {
             "violations": [],
+            "violations_open": None,
             "overflow": {
                 "blocks": [],
+                "outside": [],
                 "scrolling_equations": 0,
                 "scrolling_tables": 0,
                 "scroll_width": 0,
@@ -330,9 +481,14 @@ def check_phone(browser, path, axe, shots, name):
     problems = network_problems(net) + [f"JavaScript errors on the phone: {errors[:3]}"] * bool(
         errors
     )
-    problems += axe_problems(violations, "390x844") + touch_problems
+    problems += axe_problems(violations, "390x844") + open_problems + touch_problems
     problems += overflow_problems(found, "390x844", sideways=True)
-    return {"violations": violations, "overflow": found, "touched": touched}, problems
+    return {
+        "violations": violations,
+        "violations_open": violations_open,
+        "overflow": found,
+        "touched": touched,
+    }, problems
 
 
 def check_touch(page):
@@ -384,11 +540,37 @@ def pages(build):
     )
 
 
+# Every frame of a page gets this before its own scripts: a peer connection (WebRTC) is
+# reported with its ICE servers, and so is every ICE candidate it gathers (with the policy in
+# ARGS there is none to gather).
+WEBRTC = """(() => {
+  for (const name of ['RTCPeerConnection', 'webkitRTCPeerConnection']) {
+    const Original = window[name];
+    if (typeof Original !== 'function') continue;
+    const Watched = function (config, ...rest) {
+      const servers = ((config && config.iceServers) || []).map(s => s.urls);
+      window.__bookWebRTC('peer connection to ' + JSON.stringify(servers).slice(0, 100));
+      const pc = new Original(config, ...rest);
+      pc.addEventListener('icecandidate', e => {
+        if (e.candidate && e.candidate.candidate)
+          window.__bookWebRTC('candidate ' + e.candidate.candidate.slice(0, 80));
+      });
+      return pc;
+    };
+    Watched.prototype = Original.prototype;
+    Object.setPrototypeOf(Watched, Original);
+    window[name] = Watched;
+  }
+})();"""
+
+
 def offline_context(browser, **options):
     """A browser context cut off from the network (see the module's docstring); its
     problems() lists every attempt to reach out."""
     context = browser.new_context(service_workers="block", **options)
-    net = {"failed": [], "widget_requests": [], "sockets": [], "pages": []}
+    net = {"failed": [], "widget_requests": [], "sockets": [], "pages": [], "webrtc": []}
+    context.expose_binding("__bookWebRTC", lambda source, what: net["webrtc"].append(what))
+    context.add_init_script(WEBRTC)
 
     def only_files(route):
         url = route.request.url
@@ -419,6 +601,13 @@ def network_problems(net):
         )
     if net["sockets"]:
         problems.append(f"opened WebSockets: {sorted(set(net['sockets']))[:3]}")
+    if net["webrtc"]:
+        tried = [w for w in net["webrtc"] if not w.startswith("candidate ")]
+        candidates = [w for w in net["webrtc"] if w.startswith("candidate ")]
+        problems.append(
+            f"tried WebRTC: {len(tried)} peer connections ({tried[:2]}), {len(candidates)}"
+            f" ICE candidates gathered {candidates[:2]}"
+        )
     if len(net["pages"]) > 1:
         problems.append(f"opened {len(net['pages']) - 1} more pages or popups")
     if net["failed"]:
@@ -484,6 +673,7 @@ def check(browser, path, build, shots, axe):
     solutions = page.evaluate(SOLUTIONS) if chapter else []
     if solutions:
         page.screenshot(path=shots / f"{name}_solutions.png", full_page=True)
+    violations_open, open_problems = axe_with_solutions_open(page, axe, "1280x900")
     overflow = overflowing(page)
     context.close()
 
@@ -515,7 +705,8 @@ def check(browser, path, build, shots, axe):
     problems += panel_problems + module_problems
     if page_has_module and not panels:
         problems.append("loads the panels' module but shows no panel")
-    problems += axe_problems(violations, "1280x900") + overflow_problems(overflow, "1280x900")
+    problems += axe_problems(violations, "1280x900") + open_problems
+    problems += overflow_problems(overflow, "1280x900")
     phone, phone_problems = check_phone(browser, path, axe, shots, name)
     problems += phone_problems
     report = {
@@ -529,7 +720,12 @@ def check(browser, path, build, shots, axe):
         "widget_figures": widgets["figures"],
         "panels": panels,
         "module": module,
-        "axe": {"1280x900": violations, "390x844": phone["violations"]},
+        "axe": {
+            "1280x900": violations,
+            f"1280x900 {OPEN}": violations_open,
+            "390x844": phone["violations"],
+            f"390x844 {OPEN}": phone["violations_open"],
+        },
         "overflow": {"1280x900": overflow, "390x844": phone["overflow"]},
         "touched": phone["touched"],
         "files": page_files(path, loaded),
@@ -919,80 +1115,201 @@ def panel_lines(report):
 
 
 def reading_lines(report):
-    """The report's lines on axe (every impact counted) and on blocks wider than the column."""
-    lines = []
-    for size, violations in report["axe"].items():
+    """The report's lines on axe (every impact counted, with the solutions closed and open)
+    and on blocks wider than the column, clipped, or scrolling in themselves."""
+
+    def impacts(violations):
+        if violations is None:
+            return "no solutions"
         by_impact = {}
         for v in violations:
             by_impact[v["impact"]] = by_impact.get(v["impact"], 0) + 1
-        found = report["overflow"][size]
+        return by_impact or "clean"
+
+    lines = []
+    for size, found in report["overflow"].items():
         lines.append(
-            f"       {size}: axe {by_impact or 'clean'};"
-            f" {len(found['blocks'])} blocks wider than the column"
-            f" {overflow_counts(found) or ''}; {found['scrolling_equations']} equations"
-            f" and {found['scrolling_tables']} tables scrolling in their own box;"
-            f" page {found['scroll_width']} px wide"
+            f"       {size}: axe {impacts(report['axe'][size])},"
+            f" {OPEN} {impacts(report['axe'][f'{size} {OPEN}'])};"
+            f" {len(found['blocks'])} blocks wider than the column, clipped or scrolling"
+            f" {overflow_counts({'blocks': found['blocks']}) or ''},"
+            f" {len(found['outside'])} outside the article"
+            f" {overflow_counts({'blocks': found['outside']}) or ''};"
+            f" {found['scrolling_equations']} equations and {found['scrolling_tables']} tables"
+            f" scrolling in their own box; page {found['scroll_width']} px wide"
         )
     lines.append(f"       touch: {report['touched']} sliders and players tapped")
     return lines
 
 
 # ------------------------------------------------------------------ the checks checked
-# Before the book, the reading checks run on small pages built to fail them: an unlabelled
-# slider, a code block wider than its column, a page wider than the phone; and on one page
-# that passes. A check that passes what it should fail stops the run.
+# Before the book, the reading checks run on small pages built to fail them, each at both
+# widths: an unlabelled slider, text too faint and a positive tabindex (axe's colour and
+# best-practice rules, on the phone too), an unlabelled slider in a closed solution (axe with
+# the solutions open), one in a frame and a frame axe cannot enter, a code block wider than
+# its column, an admonition and an inline formula that clip their text, an output that
+# scrolls inside itself either way, a header wider than the window, a display equation and a
+# table box scrolling on the laptop (allowed on the phone only), a page wider than the phone,
+# and a page that opens a WebRTC connection to a STUN server listening on this machine's
+# loopback, which must be reported, gather no ICE candidate, and send the server nothing;
+# and on one page that passes. A check that passes what it should fail stops the run.
 
 SELF_TEST_PAGE = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1"><title>{name}</title>
 <style>article {{ max-width: 40em; }} pre {{ overflow-x: auto; }}</style></head>
-<body><main><h1>{name}</h1><article><p>A page of the self-test.</p>{body}</article></main>
-</body></html>"""
+<body>{outside}<main><h1>{name}</h1><article><p>A page of the self-test.</p>{body}</article>
+</main></body></html>"""
+# a worked solution as sphinx-togglebutton draws one: closed until its button is clicked
+SOLUTION = """<div class="solution dropdown admonition"><p class="admonition-title">Solution
+<button class="toggle-button" aria-expanded="false">Show</button></p>
+<section style="display: none">CONTENT</section></div>
+<script>document.querySelectorAll('button.toggle-button').forEach(b => b.onclick = () => {
+  b.closest('.solution').querySelector('section').style.display = 'block'; });</script>"""
+FORMULA = '<span style="white-space: nowrap">a<sub>3</sub> e<sup>iq</sup> + ' * 8 + "</span>"
+WEBRTC_PAGE = """<script>
+const pc = new RTCPeerConnection({iceServers: [{urls: 'stun:127.0.0.1:STUN_PORT'}]});
+pc.createDataChannel('probe');
+pc.createOffer().then(o => pc.setLocalDescription(o));
+</script>"""
 SELF_TESTS = {  # page: (body, what must be reported at 1280 px, and at 390 px)
+    # a list of strings: each must be reported
     "unlabelled-slider": (
         '<input type="range" min="0" max="10" value="3">',
         "axe critical label",
         "axe critical label",
     ),
+    "faint-text": (
+        '<p style="color: #bbb">Text too faint to read.</p>',
+        "axe serious color-contrast at 1280x900",
+        "axe serious color-contrast at 390x844",
+    ),
+    "positive-tabindex": (
+        '<button tabindex="3">Go</button>',
+        "axe serious tabindex at 1280x900",
+        "axe serious tabindex at 390x844",
+    ),
+    "closed-solution": (
+        SOLUTION.replace("CONTENT", '<input type="range" min="0" max="10" value="3">'),
+        f"axe critical label at 1280x900 {OPEN}",
+        f"axe critical label at 390x844 {OPEN}",
+    ),
+    "slider-in-frame": (
+        '<iframe title="A frame" srcdoc="<!DOCTYPE html><html lang=en><title>In a frame</title>'
+        '<main><input type=range></main></html>"></iframe>',
+        "nodes, ['iframe input']",
+        "nodes, ['iframe input']",
+    ),
+    "frame-axe-cannot-enter": (
+        '<iframe title="A sandboxed frame" sandbox srcdoc="<p>No script runs here.</p>"></iframe>',
+        ["axe critical frame-tested", "axe critical frame-not-audited"],
+        ["axe critical frame-tested", "axe critical frame-not-audited"],
+    ),
     "wide-code": (
         '<div class="highlight"><pre>' + "wide_name = " + "x" * 300 + "</pre></div>",
-        "blocks wider than their column",
-        "blocks wider than their column",
+        "'code scrolls sideways'",
+        "'code scrolls sideways'",
+    ),
+    "wide-picture": (
+        '<img alt="A grey test picture, wider than the column" width="900" height="20"'
+        ' src="data:image/svg+xml,%3Csvg xmlns=%27http://www.w3.org/2000/svg%27/%3E">',
+        "'img past the column'",
+        "'img past the column'",
+    ),
+    "clipped-admonition": (
+        '<div class="admonition" style="overflow: hidden; width: 200px"><p style="white-space:'
+        ' nowrap">A sentence far too long for its box, cut off at the edge.</p></div>',
+        "'admonition clipped'",
+        "'admonition clipped'",
+    ),
+    "clipped-inline-math": (
+        '<p style="width: 250px">The gripper is <span class="math" style="display: inline-flex;'
+        f' overflow: hidden; max-width: 100%">{FORMULA}</span> as a complex number.</p>',
+        "'math clipped'",
+        "'math clipped'",
+    ),
+    "output-scrolling-down": (
+        '<div class="output" style="overflow: auto; max-height: 3em" tabindex="0"><pre>'
+        + "a line of output\n" * 12
+        + "</pre></div>",
+        "'output scrolls up and down'",
+        "'output scrolls up and down'",
+    ),
+    "output-scrolling-sideways": (
+        '<div class="output" style="overflow-x: auto; width: 200px" tabindex="0">'
+        '<span style="white-space: nowrap">' + "output " * 60 + "</span></div>",
+        "'output scrolls sideways'",
+        "'output scrolls sideways'",
+    ),
+    "wide-header": ("", ["outside it", "'header past the window'"], "'header past the window'"),
+    "scrolling-equation": (
+        '<div class="math"><mjx-container display="true" tabindex="0" style="display: block;'
+        ' overflow-x: auto; max-width: 100%"><span style="display: inline-block; width: 1400px">'
+        "x</span></mjx-container></div>",
+        "'mjx-container scrolls sideways'",
+        None,
+    ),
+    "scrolling-table": (
+        '<div class="pst-scrollable-table-container" style="overflow-x: auto" tabindex="0">'
+        "<table><tr>" + "<td>a_long_cell_name</td>" * 60 + "</tr></table></div>",
+        "tables scroll in their box at 1280x900",
+        None,
     ),
     "wide-page": ('<div style="width: 1000px">wide</div>', None, "scrolls sideways"),
+    "webrtc": (WEBRTC_PAGE, ["tried WebRTC", " 0 ICE candidates"], ["tried WebRTC", " 0 ICE"]),
     "clean": ('<label for="s">Angle</label> <input id="s" type="range">', None, None),
 }
+SELF_TESTS_OUTSIDE = {"wide-header": '<header style="width: 1500px">The header</header>'}
 
 
 def reading_problems(browser, path, axe, phone):
-    """axe and the overflow check on one page at one size, as the book's pages get them."""
+    """axe (solutions closed, then open), the overflow check and the network block on one
+    page at one size, as the book's pages get them."""
     options = PHONE if phone else {"viewport": DESKTOP}
     context, net = offline_context(browser, **options)
     page = context.new_page()
     page.goto(path.as_uri(), wait_until="load")
     size = "390x844" if phone else "1280x900"
-    violations = run_axe(page, axe, AXE_PHONE if phone else None)
-    problems = axe_problems(violations, size) + network_problems(net)
-    problems += overflow_problems(overflowing(page), size, sideways=phone)
+    problems = axe_problems(run_axe(page, axe), size)
+    problems += axe_with_solutions_open(page, axe, size)[1]
+    problems += overflow_problems(overflowing(page, phone), size, sideways=phone)
+    page.wait_for_timeout(500)  # what the page set off (ICE gathering) has its time
     context.close()
-    return problems
+    return problems + network_problems(net)
 
 
 def self_test(browser, axe):
     """Lines of the self-test's report and whether every check failed what it should."""
     lines, ok = [], True
-    with tempfile.TemporaryDirectory() as tmp:
+    stun = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # on loopback only
+    stun.bind(("127.0.0.1", 0))
+    stun.settimeout(1.0)
+    with tempfile.TemporaryDirectory() as tmp, stun:
         for name, (body, *expected) in SELF_TESTS.items():
             path = Path(tmp) / f"{name}.html"
-            path.write_text(SELF_TEST_PAGE.format(name=name, body=body))
+            body = body.replace("STUN_PORT", str(stun.getsockname()[1]))
+            outside = SELF_TESTS_OUTSIDE.get(name, "")
+            path.write_text(SELF_TEST_PAGE.format(name=name, body=body, outside=outside))
             for phone, want in zip((False, True), expected, strict=True):
                 found = reading_problems(browser, path, axe, phone)
-                good = any(want in f for f in found) if want else not found
+                wants = [want] if isinstance(want, str) else want or []
+                good = all(any(w in f for f in found) for w in wants) if want else not found
                 ok &= good
                 lines.append(
                     f"self-test {'ok' if good else 'FAIL'}: {name} at"
                     f" {'390' if phone else '1280'} px: expected"
                     f" {want or 'no problem'!r}, got {found or 'no problem'}"
                 )
+        packets = []
+        try:
+            while len(packets) < 100:
+                packets.append(stun.recvfrom(2048)[1])
+        except TimeoutError:
+            pass
+    ok &= not packets
+    lines.append(
+        f"self-test {'FAIL' if packets else 'ok'}: webrtc: the loopback STUN server got"
+        f" {len(packets)} packets"
+    )
     return lines, ok
 
 
