@@ -4,8 +4,11 @@ Run by ``make test-browser`` after ``make book``, with the browser that the Make
 was given) in the environment variable CHROMIUM. The network is cut off for the whole browser
 context of each page (its popups and new pages too): service workers are blocked, every request
 but ``file://`` and ``data:`` is refused, every WebSocket is refused, host names do not
-resolve, and any such attempt fails the page. So does any request for the Jupyter widget
-manager's scripts (require.js, embed-amd.js), which the book does not ship: no page needs them.
+resolve, WebRTC gets no socket (the browser's IP handling policy disable_non_proxied_udp, with
+no proxy: no ICE candidate is gathered and no STUN packet leaves), and any such attempt fails
+the page, a peer connection too (each frame's RTCPeerConnection is watched). So does any
+request for the Jupyter widget manager's scripts (require.js, embed-amd.js), which the book
+does not ship: no page needs them.
 A page also fails when it logs a JavaScript error, a request fails, an image does not load,
 math is left untypeset, an animation's controls are missing or unnamed (every button an
 accessible name, every slider a label) or stepping it by button or key does not change its
@@ -18,14 +21,21 @@ chapters, one with the solutions open), screenshots of each panel before and aft
 move, and a report go to ``book/_build/screenshots/``.
 
 Every page is also read at 1280x900 and on a phone (390x844, touch, a mobile viewport; its own
-context, as cut off): axe-core (pinned, see tests/fetch_axe.py) fails it on a critical or
-serious violation, a code block, output, table, image, figure, panel or player wider than its
-column fails it at either size (on the phone a table of many columns may scroll in the
-theme's own table box, as a display equation may in its own), and so does a phone page that
-scrolls sideways; on the phone
-each panel's slider and each player's next-frame button is tapped and must change the picture.
-Before the book, these reading checks run on small pages made to fail them (see "the checks
-checked" below); a check that passes one of them stops the run.
+context, as cut off). axe-core (pinned, see tests/fetch_axe.py) runs at both sizes with the
+same rules, all of axe's (WCAG A and AA and its best practices, colour contrast among them),
+twice: as the page loads and again with every worked solution opened; it enters every frame
+of the page, and a critical or serious violation fails the page, as does a frame axe could
+not audit. At both sizes a code block, output, table, image, figure, panel, player,
+admonition or inline formula reaching past its column fails the page, and so does any box in
+the article that scrolls inside itself or clips what it draws by more than a pixel (see
+"reading: axe and layout" below), and any box of the page outside the article (header,
+sidebars, footer) that reaches past the window or scrolls or clips sideways. Two boxes may
+scroll sideways, on the phone only, and each is counted in the report: a display equation in
+its own box and the theme's box around a table of many columns. A phone page that scrolls
+sideways fails. On the phone each panel's slider and each player's next-frame button is
+tapped and must change the picture. Before the book, these reading checks run on small pages
+made to fail them (see "the checks checked" below); a check that passes one of them stops
+the run.
 
 Usage: python tests/browser.py [BUILD_DIR]   (default book/_build/html)
        python tests/browser.py --self-test   (only the checks checked)
@@ -178,9 +188,10 @@ PHONE = {
 
 # ------------------------------------------------------------------ reading: axe and layout
 # axe-core (pinned and sha512-checked by tests/fetch_axe.py, injected here, never part of the
-# book) runs on every page at both sizes; a violation of impact "critical" or "serious" fails
-# the page. At both sizes no block may be wider than its column, and on the phone the page
-# may not scroll sideways.
+# book) runs on every page at both sizes, with the solutions closed and again open; a
+# violation of impact "critical" or "serious" fails the page. At both sizes no block may be
+# wider than its column, clipped, or scrolling in itself, and on the phone the page may not
+# scroll sideways.
 
 AXE_IMPACTS = ("critical", "serious")
 # The same rules at both widths: all of axe's (WCAG A and AA, and its best practices, colour
@@ -300,14 +311,17 @@ OVERFLOW = """([blocks, equations, tableBox, phone]) => {
         }
       }
     };
-    visit(el);
+    // a drawing's frame is its own choice (a floor grid may run off it); its labels must show
+    if (el.tagName === 'svg') {
+      for (const text of el.querySelectorAll('text')) add(text.getClientRects());
+    } else visit(el);
     return {l, r, t, b};
   };
   const name = el => {
     const cls = (el.className && el.className.baseVal === undefined) ? el.className : '';
     const where = el.closest('section[id]');
     return {tag: el.tagName.toLowerCase(), cls: String(cls).split(' ')[0],
-            section: where ? where.id : ''};
+            section: where ? where.id : '', text: el.textContent.trim().slice(0, 40)};
   };
   const shown = el => el.getClientRects().length && el.offsetWidth !== 0
     && el.checkVisibility({visibilityProperty: true, opacityProperty: true});
@@ -330,6 +344,9 @@ OVERFLOW = """([blocks, equations, tableBox, phone]) => {
     }
     return found;
   };
+  function* ancestors(el) {
+    for (let a = el.parentElement; a && a !== article; a = a.parentElement) yield a;
+  }
   const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_ELEMENT);
   for (let el = walker.nextNode(); el; el = walker.nextNode()) {
     const inside = el.parentElement && el.parentElement.closest('mjx-container, svg');
@@ -348,7 +365,10 @@ OVERFLOW = """([blocks, equations, tableBox, phone]) => {
     }
     const found = faults(el, cs, true);
     const past = r.right - right;
-    if (el.matches(blocks) && past > 1) found.push(['past the column', past]);
+    // what reaches past the column inside a box that scrolls sideways is that box's to judge
+    const scrolled = () => [...ancestors(el)].some(a =>
+      /auto|scroll/.test(getComputedStyle(a).overflowX));
+    if (el.matches(blocks) && past > 1 && !scrolled()) found.push(['past the column', past]);
     const kept = [];
     for (const f of found) {
       if (f[0] === 'scrolls sideways' && el.matches(equations) && phone) {
@@ -360,8 +380,6 @@ OVERFLOW = """([blocks, equations, tableBox, phone]) => {
         tables += 1;  // a fault on the laptop's width: overflow_problems names it
         continue;
       }
-      if (f[0] === 'past the column' && el.matches('table') && el.parentElement.closest(tableBox))
-        continue;  // inside the box just judged
       kept.push(f);
     }
     for (const [how, by] of kept) out.push({...name(el), how, by: Math.round(by)});
