@@ -13,7 +13,13 @@ A page also fails when it logs a JavaScript error, a request fails, an image doe
 math is left untypeset, an animation's controls are missing or unnamed (every button an
 accessible name, every slider a label) or stepping it by button or key does not change its
 frame, or a widget view is not rendered, an image has no alt text, or a panel of the book does
-not answer its controls in the page as lib does (see "the static panels" below). On a chapter
+not answer its controls in the page as lib does (see "the static panels" below), or when a
+reader could not use a control of a panel or a player (tests/browser_input.py): every
+control's label (a button's icon) must be seen at 1280 and at 390 px (drawn in the window, not
+clipped, covered, hidden or transparent, type of at least 12 px, contrast of at least 4.5:1,
+3:1 for large text and icons) and its accessible name hold that label; from the top of the
+page Tab must reach every control in document order, show where the focus is, and the
+control's key (an arrow, Enter or Space) change the drawing or the frame. On a chapter
 page it then opens every worked solution (a dropdown, closed until clicked) and fails when one
 was open before the click, stays closed after it, or holds a figure that does not load, or when
 the page has fewer than four solutions or none with a figure. Full-page screenshots (and, for
@@ -32,10 +38,10 @@ the article that scrolls inside itself or clips what it draws by more than a pix
 sidebars, footer) that reaches past the window or scrolls or clips sideways. Two boxes may
 scroll sideways, on the phone only, and each is counted in the report: a display equation in
 its own box and the theme's box around a table of many columns. A phone page that scrolls
-sideways fails. On the phone each panel's slider and each player's next-frame button is
-tapped and must change the picture. Before the book, these reading checks run on small pages
-made to fail them (see "the checks checked" below); a check that passes one of them stops
-the run.
+sideways fails. On the phone every control of every panel and player is tapped and must
+change the picture (or the drawing says why not), and a page with panels or players where no
+control could be tapped fails. Before the book, these reading checks run on small pages made
+to fail them (see "the checks checked" below); a check that passes one of them stops the run.
 
 Usage: python tests/browser.py [BUILD_DIR]   (default book/_build/html)
        python tests/browser.py --self-test   (only the checks checked)
@@ -50,6 +56,7 @@ import tempfile
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
+import browser_input
 import browser_panels
 import fetch_axe
 import numpy as np
@@ -474,6 +481,7 @@ def check_phone(browser, path, axe, shots, name):
             pass
         page.wait_for_load_state("load")  # a page that redirects (index.html) has moved on
         settle(page, errors)
+        labelled, label_problems = browser_input.labels(page, "390x844")
         violations = run_axe(page, axe)
         page.screenshot(path=shots / f"{name}_phone.png")
         touched, touch_problems = check_touch(page)
@@ -500,7 +508,8 @@ def check_phone(browser, path, axe, shots, name):
         errors
     )
     problems += axe_problems(violations, "390x844") + open_problems + touch_problems
-    problems += overflow_problems(found, "390x844", sideways=True)
+    problems += label_problems + overflow_problems(found, "390x844", sideways=True)
+    touched = {**touched, "labelled_390": labelled["labelled"]}
     return {
         "violations": violations,
         "violations_open": violations_open,
@@ -510,42 +519,9 @@ def check_phone(browser, path, axe, shots, name):
 
 
 def check_touch(page):
-    """Tap every panel's first slider a quarter of its track away from its thumb, and every
-    player's next-frame button: the picture must change. Taps, not clicks: the phone's
-    context has touch and no mouse."""
-    problems, touched = [], 0
-    for n, root in enumerate(page.query_selector_all(".book-panel")):
-        kind = root.get_attribute("data-kind")
-        slider = root.query_selector("input[type=range]")
-        if not slider:
-            continue
-        slider.scroll_into_view_if_needed()
-        before = _evaluate_with_read(page, "r => READ(r)", root)
-        value = slider.evaluate("c => (c.value - c.min) / (c.max - c.min)")
-        box = slider.bounding_box()
-        target = 0.25 if value > 0.5 else 0.75
-        page.touchscreen.tap(
-            box["x"] + 8 + target * (box["width"] - 16), box["y"] + box["height"] / 2
-        )
-        page.wait_for_timeout(100)
-        after = _evaluate_with_read(page, "r => READ(r)", root)
-        touched += 1
-        if after["svg"] == before["svg"]:
-            problems.append(f"panel {n} ({kind}): a tap on its slider changed nothing")
-    for n, player in enumerate(page.query_selector_all("div.animation")):
-        button = player.query_selector('button[title="Next frame"]')
-        img = player.query_selector("img")
-        if not (button and img):
-            continue  # the desktop check names a player without its controls
-        button.scroll_into_view_if_needed()
-        before = img.evaluate("i => i.src")
-        box = button.bounding_box()
-        page.touchscreen.tap(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
-        page.wait_for_timeout(100)
-        touched += 1
-        if img.evaluate("i => i.src") == before:
-            problems.append(f"animation {n}: a tap on next frame did not step it")
-    return touched, problems
+    """Tap every control of every panel and player (tests/browser_input.py): each tap must
+    change the picture. Taps, not clicks: the phone's context has touch and no mouse."""
+    return browser_input.check_touch(page)
 
 
 def pages(build):
@@ -677,6 +653,7 @@ def check(browser, path, build, shots, axe):
         pass
     math = page.evaluate(TYPESET)
     widgets = settle(page, errors)
+    inputs, input_problems = browser_input.check(page)  # labels, Tab and keys, on a fresh page
     violations = run_axe(page, axe)
     broken_images = page.evaluate(IMAGES)
     animations = check_animations(page)
@@ -721,6 +698,7 @@ def check(browser, path, build, shots, axe):
         if solutions and not any(sol["images"] for sol in solutions):
             problems.append("no worked solution shows a figure")
     problems += panel_problems + module_problems
+    problems += input_problems
     if page_has_module and not panels:
         problems.append("loads the panels' module but shows no panel")
     problems += axe_problems(violations, "1280x900") + open_problems
@@ -746,6 +724,7 @@ def check(browser, path, build, shots, axe):
         },
         "overflow": {"1280x900": overflow, "390x844": phone["overflow"]},
         "touched": phone["touched"],
+        "input": inputs,
         "files": page_files(path, loaded),
         "html": str(path.resolve()),
         "problems": problems,
@@ -1156,7 +1135,7 @@ def reading_lines(report):
             f" {found['scrolling_equations']} equations and {found['scrolling_tables']} tables"
             f" scrolling in their own box; page {found['scroll_width']} px wide"
         )
-    lines.append(f"       touch: {report['touched']} sliders and players tapped")
+    lines.append("       " + browser_input.report_line(report["input"], report["touched"]))
     return lines
 
 
@@ -1328,7 +1307,11 @@ def self_test(browser, axe):
         f"self-test {'FAIL' if packets else 'ok'}: webrtc: the loopback STUN server got"
         f" {len(packets)} packets"
     )
-    return lines, ok
+    # the controls' checks (labels, Tab, touch) on pages of their own
+    more, more_ok = browser_input.self_test(
+        lambda phone: offline_context(browser, **(PHONE if phone else {"viewport": DESKTOP}))[0]
+    )
+    return lines + more, ok and more_ok
 
 
 def main(build=Path("book/_build/html")):
