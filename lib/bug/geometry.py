@@ -99,6 +99,8 @@ class Ring:
         self.cum = np.r_[0.0, np.cumsum(self.seg)]
         self.length = float(self.cum[-1])
         self.component = component
+        for a in (self.coords, self.seg, self.cum):
+            a.setflags(write=False)
 
     def point(self, s):
         """The ring point at arc length ``s`` (any real, taken modulo the length)."""
@@ -224,6 +226,9 @@ class Geometry:
         shapely.prepare(self.region)
         shapely.prepare(self.union)
         self._core = None
+        for value in vars(self).values():  # never changed once built (``setup`` keeps some)
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)
 
     @property
     def size(self):
@@ -489,6 +494,28 @@ class Setup:
     max_steps: int
 
 
+GEOMETRIES = 8
+"""How many of the geometries ``setup`` built last it keeps, to hand out again to a planner
+asked about the same obstacles and safety (a world's planners and its shortest path share one:
+building it costs as much as a short run)."""
+
+_built = {}  # (safety, the obstacles' shapes and bytes) -> Geometry, the newest last
+
+
+def _geometry(obstacles, safety):
+    """``Geometry(obstacles, safety)`` for checked obstacles, from the last ``GEOMETRIES``
+    built when the same obstacles and safety come again. A Geometry is never changed once
+    built (its arrays are read-only), so a kept one answers as a new one would."""
+    key = (safety, tuple((v.shape, v.tobytes()) for v in obstacles))
+    geo = _built.pop(key, None)
+    if geo is None:
+        geo = Geometry(obstacles, safety)
+    _built[key] = geo
+    while len(_built) > GEOMETRIES:
+        del _built[next(iter(_built))]
+    return geo
+
+
 def setup(obstacles, start, goal, step, safety, max_steps, *, budget=True):
     """Check a planner's arguments and its work budget; return them as a ``Setup``.
 
@@ -529,7 +556,7 @@ def setup(obstacles, start, goal, step, safety, max_steps, *, budget=True):
             f"from start to goal, more than max_steps={max_steps}: the limit is "
             f"step >= {straight / max_steps:.3g}"
         )
-    geo = Geometry(obstacles, safety)
+    geo = _geometry(obstacles, safety)
     if budget and max_steps * max(geo.size, 1) > WORK_LIMIT:
         raise ValueError(
             f"max_steps {max_steps} times the {geo.size} vertices of the grown "

@@ -49,12 +49,22 @@ def _tangent_at(v, p, q, w):
     The side of r[i] is the cross product (w[j] - v[i]) x (r[i] - v[i]), linear in w[j]:
     w[j, 0] d[i, 1] - w[j, 1] d[i, 0] - v[i] x d[i], two products and a sum per entry."""
 
+    # worked in place (the same operations in the same order as the formula): the (n, m)
+    # temporaries are the cost, not the arithmetic
+    shape = (len(v), len(w))
+    tmp = np.empty(shape)
+
     def side(r):
         d = r - v
         c = v[:, 0] * d[:, 1] - v[:, 1] * d[:, 0]
-        return d[:, 1:2] * w[:, 0] - d[:, 0:1] * w[:, 1] - c[:, None]
+        out = np.multiply(d[:, 1:2], w[:, 0], out=np.empty(shape))
+        out -= np.multiply(d[:, 0:1], w[:, 1], out=tmp)
+        out -= c[:, None]
+        return out
 
-    return side(p) * side(q) >= -1e-15
+    product = side(p)
+    product *= side(q)
+    return product >= -1e-15
 
 
 def _graph_edges(geo, ends):
@@ -67,9 +77,14 @@ def _graph_edges(geo, ends):
     for lo in range(0, n, rows):
         hi = min(n, lo + rows)
         out = _tangent_at(v[lo:hi], p[lo:hi], q[lo:hi], v[lo:])  # columns lo .. n - 1
-        back = _tangent_at(v[lo:], p[lo:], q[lo:], v[lo:hi]).T
-        i, j = np.nonzero(np.triu(out & back, 1))
-        pairs.append(np.column_stack([lo + i, lo + j]))
+        # the same test from the other end: within the chunk's own square block it is the
+        # transpose of what was just computed; only the columns beyond it are new
+        back = np.empty_like(out)
+        back[:, : hi - lo] = out[:, : hi - lo].T
+        back[:, hi - lo :] = _tangent_at(v[hi:], p[hi:], q[hi:], v[lo:hi]).T
+        i, j = np.nonzero(out & back)
+        upper = i < j
+        pairs.append(np.column_stack([lo + i[upper], lo + j[upper]]))
     i, j = np.nonzero(_tangent_at(v, p, q, ends))
     pairs.append(np.column_stack([i, n + j]))
     nodes = np.vstack([v, ends])
