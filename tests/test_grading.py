@@ -306,7 +306,10 @@ def grades(folder):
     return rows, table
 
 
-CELL_LIMIT, NOTEBOOK_LIMIT = 25.0, 240.0  # room for a loaded machine
+# The loop below waits out CELL_LIMIT, so it is short; the slowest of the other cells (the
+# imports of numpy and lib) takes about 1 s on a quiet machine, so it leaves them room on a
+# loaded one.
+CELL_LIMIT, NOTEBOOK_LIMIT = 8.0, 240.0
 
 
 @pytest.fixture(scope="module")
@@ -354,9 +357,10 @@ def graded(tmp_path_factory):
         nbformat.write(nb, folder / name)
     (folder / "not_a_notebook.ipynb").write_text("{ this is no JSON", encoding="utf-8")
     start = time.monotonic()
-    # two at a time: the others are graded while the loop waits out its cell's limit
+    # three at a time: two kernels grade the others while the loop waits out its cell's
+    # limit, sleeping
     result = grading.grade_folder(
-        folder, cell_timeout=CELL_LIMIT, timeout=NOTEBOOK_LIMIT, log=lambda line: None, jobs=2
+        folder, cell_timeout=CELL_LIMIT, timeout=NOTEBOOK_LIMIT, log=lambda line: None, jobs=3
     )
     return folder, result, time.monotonic() - start
 
