@@ -9,6 +9,7 @@ sight, where the range function of the grown obstacles jumps). ``setup`` checks 
 arguments and its work budget and returns them as a ``Setup``.
 """
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -63,6 +64,19 @@ def clearance_tolerance(safety):
     """
     safety = positive(safety, "safety")
     return float(safety * (1.0 - np.cos(0.75 * np.pi / (2 * QUAD_SEGS))))
+
+
+def _norm(v):
+    """``np.linalg.norm`` of a float vector, the same number (its square root of
+    ``v.dot(v)``) without its dispatch: the planners take thousands a run."""
+    return math.sqrt(v.dot(v))
+
+
+def _row_norms(p):
+    """``np.linalg.norm(p, axis=1)`` of a float (k, 2) array, the same numbers (the root of
+    the sum of the two squares), column by column."""
+    p0, p1 = p[:, 0], p[:, 1]
+    return np.sqrt(p0 * p0 + p1 * p1)
 
 
 def _is_scalar(value):
@@ -196,6 +210,9 @@ class Geometry:
         # what the hot queries use, computed once: each edge's start and its offset to the end
         self.edge_start = self.ring_edges[:, 0]
         self.edge_offset = self.ring_edges[:, 1] - self.edge_start
+        # the same numbers as contiguous columns: the hot queries work column by column
+        self._a0, self._a1 = (np.ascontiguousarray(c) for c in self.edge_start.T)
+        self._e0, self._e1 = (np.ascontiguousarray(c) for c in self.edge_offset.T)
         self.edge_ring = np.repeat(np.arange(len(self.rings)), sizes).astype(int)
         bounds = np.r_[0, np.cumsum(sizes)].astype(int)
         self.ring_slices = [
@@ -222,6 +239,10 @@ class Geometry:
         # the offsets to each convex vertex's ring neighbours and their lengths (for endpoints)
         self._bp, self._ap = self.before - self.vertices, self.after - self.vertices
         self._bp_len, self._ap_len = np.hypot(*self._bp.T), np.hypot(*self._ap.T)
+        self._v0, self._v1 = (np.ascontiguousarray(c) for c in self.vertices.T)
+        self._bp0, self._bp1 = (np.ascontiguousarray(c) for c in self._bp.T)
+        self._ap0, self._ap1 = (np.ascontiguousarray(c) for c in self._ap.T)
+        self._qa = np.sum(self.edge_offset * self.edge_offset, axis=1)  # |edge|^2
         self.region = shapely.MultiPolygon(self.components) if self.components else Polygon()
         shapely.prepare(self.region)
         shapely.prepare(self.union)
@@ -260,20 +281,21 @@ class Geometry:
         length = min(float(length), dist)
         if not self.components:
             return length
-        u = v / dist
-        a, e = self.edge_start, self.edge_offset
-        w = a - x
-        den = u[0] * e[:, 1] - u[1] * e[:, 0]
+        u0, u1 = v / dist
+        e0, e1 = self._e0, self._e1
+        w0, w1 = self._a0 - x[0], self._a1 - x[1]  # w = edge start - x, by columns
+        den = u0 * e1 - u1 * e0
         ok = np.abs(den) > 1e-15
         safe = np.where(ok, den, 1.0)
-        t = (w[:, 0] * e[:, 1] - w[:, 1] * e[:, 0]) / safe
-        s = (w[:, 0] * u[1] - w[:, 1] * u[0]) / safe
+        t = (w0 * e1 - w1 * e0) / safe
+        s = (w0 * u1 - w1 * u0) / safe
         hit = ok & (s >= -1e-12) & (s <= 1 + 1e-12) & (t > 1e-12) & (t < length - 1e-12)
+        u = (u0, u1)
         if not hit.any():  # one piece, the whole segment
             mid = 0.5 * (0.0 + length)
             inside = shapely.contains_xy(self.core, x[0] + u[0] * mid, x[1] + u[1] * mid)
             return 0.0 if inside else length
-        cuts = np.unique(np.r_[0.0, t[hit], length])
+        cuts = np.unique(np.concatenate(([0.0], t[hit], [length])))
         mids = 0.5 * (cuts[:-1] + cuts[1:])
         inside = shapely.contains_xy(self.core, x[0] + u[0] * mids, x[1] + u[1] * mids)
         first = np.flatnonzero(inside)
@@ -348,18 +370,18 @@ class Geometry:
             type(sensor_range) is float and (0 <= sensor_range <= LIMIT or sensor_range == np.inf)
         ):
             sensor_range = check_range(sensor_range)
-        d = self.vertices - x
-        dist = np.hypot(d[:, 0], d[:, 1])
-        bp, ap = self._bp, self._ap
+        # by columns (the offsets to the ring neighbours too: ``_bp0`` is ``_bp[:, 0]``)
+        d0, d1 = self._v0 - x[0], self._v1 - x[1]  # d = vertex - x
+        dist = np.hypot(d0, d1)
         safe = np.maximum(dist, 1e-300)
-        sin_b = (d[:, 0] * bp[:, 1] - d[:, 1] * bp[:, 0]) / (safe * self._bp_len)
-        sin_a = (d[:, 0] * ap[:, 1] - d[:, 1] * ap[:, 0]) / (safe * self._ap_len)
+        sin_b = (d0 * self._bp1 - d1 * self._bp0) / (safe * self._bp_len)
+        sin_a = (d0 * self._ap1 - d1 * self._ap0) / (safe * self._ap_len)
         split = ((sin_b < -1e-10) & (sin_a > 1e-10)) | ((sin_b > 1e-10) & (sin_a < -1e-10))
         # a ray grazing a straight edge meets its near end first: the range function jumps
         # there, so the far end of a grazed edge is no endpoint (unless x stands on the near
         # end, where the far end is the next boundary point the robot slides to)
-        far_b = self._far_end(d, dist, bp, sin_b, self._bp_len)
-        far_a = self._far_end(d, dist, ap, sin_a, self._ap_len)
+        far_b = self._far_end(d0, d1, dist, self._bp0, self._bp1, sin_b, self._bp_len)
+        far_a = self._far_end(d0, d1, dist, self._ap0, self._ap1, sin_a, self._ap_len)
         tangent = ~split & ~far_b & ~far_a & (dist > EPS) & (dist <= sensor_range)
         pts, rings = [self.vertices[tangent]], [self.vertex_ring[tangent]]
         if np.isfinite(sensor_range) and sensor_range > 0 and len(self.ring_edges):
@@ -369,11 +391,11 @@ class Geometry:
         return np.vstack(pts), np.concatenate(rings).astype(int)
 
     @staticmethod
-    def _far_end(d, dist, nb, sin_nb, nb_len):
-        """For vertices seen along ``d`` (from x, lengths ``dist``) with a ring neighbour at
-        offset ``nb`` (of length ``nb_len``): is the neighbour on the line of sight, between x
-        and the vertex, and not where x stands?"""
-        along = -(d[:, 0] * nb[:, 0] + d[:, 1] * nb[:, 1])  # > 0: the neighbour is nearer x
+    def _far_end(d0, d1, dist, nb0, nb1, sin_nb, nb_len):
+        """For vertices seen along ``(d0, d1)`` (from x, lengths ``dist``) with a ring
+        neighbour at offset ``(nb0, nb1)`` (of length ``nb_len``): is the neighbour on the
+        line of sight, between x and the vertex, and not where x stands?"""
+        along = -(d0 * nb0 + d1 * nb1)  # > 0: the neighbour is nearer x
         gap = dist - nb_len  # distance from x to the neighbour
         return (np.abs(sin_nb) <= 1e-10) & (along > 0) & (gap > EPS)
 
@@ -381,17 +403,15 @@ class Geometry:
         """Points where the circle of ``radius`` about ``x`` crosses ring edges (all of them,
         or the indices ``edges``), and the edge index of each."""
         x, radius = fast_point(x, "x"), fast_positive(radius, "radius", allow_zero=True)
-        index = (
-            np.arange(len(self.ring_edges))
-            if edges is None
-            else _edge_index(edges, len(self.ring_edges))
-        )
-        a = self.ring_edges[index, 0]
-        e = self.ring_edges[index, 1] - a
-        w = a - x
-        qa = np.sum(e * e, axis=1)
-        qb = 2 * np.sum(w * e, axis=1)
-        qc = np.sum(w * w, axis=1) - radius * radius
+        if edges is None:  # all of them: the arrays computed once
+            index = np.arange(len(self.ring_edges))
+            a, e, qa = self.edge_start, self.edge_offset, self._qa
+        else:
+            index = _edge_index(edges, len(self.ring_edges))
+            a, e, qa = self.edge_start[index], self.edge_offset[index], self._qa[index]
+        w0, w1 = a[:, 0] - x[0], a[:, 1] - x[1]  # w = a - x, by columns
+        qb = 2 * (w0 * e[:, 0] + w1 * e[:, 1])
+        qc = (w0 * w0 + w1 * w1) - radius * radius
         disc = qb * qb - 4 * qa * qc
         ok = disc >= 0
         root = np.sqrt(np.where(ok, disc, 0.0))

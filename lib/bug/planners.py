@@ -25,7 +25,7 @@ import shapely
 from shapely.geometry import LineString, Point
 
 from lib.bug.checks import fast_number, fast_point, fast_positive, instance
-from lib.bug.geometry import EPS, Geometry, Ring, setup
+from lib.bug.geometry import EPS, Geometry, Ring, _norm, setup
 from lib.bug.result import (
     BLOCKED,
     BOUNDARY_FOLLOWING,
@@ -42,7 +42,7 @@ def goal_in_reach(geo, x, goal, step):
     geo = instance(geo, Geometry, "geo")
     x, goal = fast_point(x, "x"), fast_point(goal, "goal")
     step = fast_positive(step, "step")
-    d = float(np.linalg.norm(goal - x))
+    d = _norm(goal - x)
     return d <= step and geo.free_length(x, goal, d) >= d - EPS
 
 
@@ -52,7 +52,7 @@ def can_move_toward(geo, x, target, step):
     geo = instance(geo, Geometry, "geo")
     x, target = fast_point(x, "x"), fast_point(target, "target")
     step = fast_positive(step, "step")
-    d = float(np.linalg.norm(target - x))
+    d = _norm(target - x)
     return d > EPS and geo.free_length(x, target, min(step, d)) > EPS
 
 
@@ -75,7 +75,7 @@ def straight_step(geo, rec, target, step, mode):
     target, step = fast_point(target, "target"), fast_positive(step, "step")
     x = rec.x
     v = target - x
-    dist = np.linalg.norm(v)
+    dist = _norm(v)
     length = min(step, dist)
     free = geo.free_length(x, target, length)
     rec.add(x + v / dist * free, mode)
@@ -201,7 +201,7 @@ def bug2(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
                 i, s, _ = geo.nearest_ring(rec.x)
                 ring = geo.rings[i]
                 following, travelled = True, 0.0
-                d_hit = np.linalg.norm(goal - rec.x)
+                d_hit = _norm(goal - rec.x)
                 way = direction_rule(ring, s, goal - rec.x)
                 rec.switch(BLOCKED)
             continue
@@ -215,7 +215,7 @@ def bug2(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
             cands = shapely.get_coordinates(crossing)
             order = np.argsort([walked.project(Point(c)) for c in cands])
             for c in cands[order]:
-                dc = np.linalg.norm(goal - c)
+                dc = _norm(goal - c)
                 if dc < d_hit - EPS and can_move_toward(geo, c, goal, step):
                     leave = c
                     break

@@ -1,5 +1,6 @@
 """What a planner did: the path, the mode of each segment, and each mode switch with its cause."""
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -143,9 +144,11 @@ class Recorder:
     def add(self, pts, mode):
         """Add the points ``pts`` ((k, 2) or one (2,)) reached in ``mode``."""
         pts = points(pts, "pts")
-        mode = choice(mode, "mode", MODES)
+        if not (type(mode) is str and mode in MODES):  # the planners pass one of MODES
+            mode = choice(mode, "mode", MODES)
         for p in pts:
-            if np.linalg.norm(p - self.points[-1]) > EPS:
+            gap = p - self.points[-1]
+            if math.sqrt(gap.dot(gap)) > EPS:  # np.linalg.norm's own sum, without its checks
                 if self.modes and mode != self.modes[-1]:
                     self.causes.append(self.cause)
                 self.points.append(np.array(p, dtype=float))

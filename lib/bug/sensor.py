@@ -77,15 +77,18 @@ def ray_hits(edges, origins, directions):
         return ranges.reshape(shape), which.reshape(shape)
     a = edges[:, 0]
     e = edges[:, 1] - a
+    # by columns: a0 is a[:, 0], and so on (the same arithmetic, on contiguous rows)
+    a0, a1, e0, e1 = (np.ascontiguousarray(c) for c in (a[:, 0], a[:, 1], e[:, 0], e[:, 1]))
     rows = max(1, CHUNK // len(edges))
     for lo in range(0, len(o), rows):
-        w = a[None] - o[lo : lo + rows, None, :]  # (k, E, 2)
-        dk = d[lo : lo + rows, None, :]  # (k, 1, 2)
-        den = dk[..., 0] * e[:, 1] - dk[..., 1] * e[:, 0]  # (k, E)
+        ok, dk = o[lo : lo + rows], d[lo : lo + rows]
+        w0, w1 = a0 - ok[:, 0, None], a1 - ok[:, 1, None]  # w = a - o, (k, E) each
+        d0, d1 = dk[:, 0, None], dk[:, 1, None]  # (k, 1)
+        den = d0 * e1 - d1 * e0  # (k, E)
         crossing = np.abs(den) > 1e-15  # a parallel ray meets the edge at a vertex, if at all
         safe = np.where(crossing, den, 1.0)
-        t = (w[..., 0] * e[:, 1] - w[..., 1] * e[:, 0]) / safe
-        u = (w[..., 0] * dk[..., 1] - w[..., 1] * dk[..., 0]) / safe
+        t = (w0 * e1 - w1 * e0) / safe
+        u = (w0 * d1 - w1 * d0) / safe
         t = np.where(crossing & (t >= 0) & (u >= -1e-12) & (u <= 1 + 1e-12), t, np.inf)
         k = np.argmin(t, axis=1)
         best = t[np.arange(len(t)), k]

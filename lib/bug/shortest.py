@@ -12,8 +12,6 @@ planner's path lies outside the same grown obstacles, so none can be shorter.
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from lib._checks import frozen
 from lib.bug.checks import positive
@@ -135,6 +133,10 @@ def shortest_path(obstacles, start, goal, *, safety=0.1):
     n = len(geo.vertices)
     if n == 0:
         return ShortestPath(frozen(ends), "reached")
+    # scipy's graphs cost more to import than all of the rest of lib: only the search needs them
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
     nodes, pairs = _graph_edges(geo, ends)
     weight = np.linalg.norm(nodes[pairs[:, 0]] - nodes[pairs[:, 1]], axis=1)
     graph = coo_matrix((weight, (pairs[:, 0], pairs[:, 1])), shape=(n + 2, n + 2)).tocsr()

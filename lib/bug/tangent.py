@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from lib.bug.checks import sensor_range as check_range
-from lib.bug.geometry import EPS, nearest_on_polyline, setup
+from lib.bug.geometry import EPS, _norm, _row_norms, nearest_on_polyline, setup
 from lib.bug.planners import direction_rule, goal_in_reach
 from lib.bug.result import (
     BLOCKED,
@@ -71,8 +71,8 @@ class _Robot:
         pts, rings = self.geo.endpoints(x, self.R)
         if len(pts) == 0:
             return None, np.inf, -1
-        to_goal = np.linalg.norm(self.goal - pts, axis=1)
-        h = np.linalg.norm(pts - x, axis=1) + to_goal
+        to_goal = _row_norms(self.goal - pts)
+        h = _row_norms(pts - x) + to_goal
         allowed = to_goal <= self.left_at[rings] + EPS
         if self.side and self.target_ring >= 0:  # keep to the side chosen on this ring
             allowed &= ~((rings == self.target_ring) & (self.sides(x, pts) == -self.side))
@@ -111,19 +111,20 @@ class _Robot:
             return None, np.inf
         mine = geo.ring_slices[self.ring_index]  # the followed ring's edges
         a, e = geo.edge_start[mine], geo.edge_offset[mine]
-        qa = np.sum(e * e, axis=1)
+        e0, e1 = e[:, 0], e[:, 1]
+        qa = e0 * e0 + e1 * e1  # |e|^2, the dot products by columns
         lo, hi = np.zeros(len(a)), np.ones(len(a))
         if np.isfinite(self.R):  # the part of each edge within the range
-            w = a - x
-            qb = 2 * np.sum(w * e, axis=1)
-            qc = np.sum(w * w, axis=1) - self.R**2
+            w0, w1 = a[:, 0] - x[0], a[:, 1] - x[1]  # w = a - x
+            qb = 2 * (w0 * e0 + w1 * e1)
+            qc = (w0 * w0 + w1 * w1) - self.R**2
             disc = qb * qb - 4 * qa * qc
             root = np.sqrt(np.maximum(disc, 0.0))
             lo = np.maximum(lo, (-qb - root) / (2 * qa))
             hi = np.minimum(hi, (-qb + root) / (2 * qa))
             hi = np.where(disc >= 0, hi, -1.0)
         keep = lo <= hi
-        t = np.clip(np.sum((goal - a) * e, axis=1) / qa, lo, hi)
+        t = np.clip(((goal[0] - a[:, 0]) * e0 + (goal[1] - a[:, 1]) * e1) / qa, lo, hi)
         cand = (a + t[:, None] * e)[keep]
         found, d_found = self._nearest_visible(x, cand, level)
         if found is not None:
@@ -134,14 +135,14 @@ class _Robot:
             return None, np.inf
         landing = self._landings(x, pts)
         on_ring = landing[geo.edge_ring[landing[:, 2].astype(int)] == self.ring_index]
-        within = np.linalg.norm(on_ring[:, :2] - x, axis=1) <= self.R
+        within = _row_norms(on_ring[:, :2] - x) <= self.R
         return self._nearest_visible(x, on_ring[within, :2], level)
 
     def _landings(self, x, pts):
         """Where rays from x through the points ``pts`` land after passing them: (k, 3) rows
         of landing point and the ring edge met."""
         d = pts - x
-        u = d / np.linalg.norm(d, axis=1)[:, None]
+        u = d / _row_norms(d)[:, None]
         beyond = pts + 1e-7 * u
         ranges, which = ray_hits(self.geo.ring_edges, beyond, u)
         hit = which >= 0
@@ -150,8 +151,8 @@ class _Robot:
     def _nearest_visible(self, x, cand, level):
         if len(cand) == 0:
             return None, np.inf
-        d = np.linalg.norm(self.goal - cand, axis=1)
-        order = np.flatnonzero((d < level - EPS) & (np.linalg.norm(cand - x, axis=1) > EPS))
+        d = _row_norms(self.goal - cand)
+        order = np.flatnonzero((d < level - EPS) & (_row_norms(cand - x) > EPS))
         order = order[np.argsort(d[order], kind="stable")]
         for lo in range(0, len(order), BATCH):
             chunk = order[lo : lo + BATCH]
@@ -228,7 +229,7 @@ class _Robot:
                 if free < a - EPS:
                     self.start_following(BLOCKED, None, self.goal - x)
                 return
-            gap = float(np.linalg.norm(target - x))
+            gap = _norm(target - x)
             a = min(remaining, gap)
             self.aim(x, target, ring)
             self.rec.add(x + (target - x) * (a / gap), MOTION_TO_GOAL)
@@ -255,12 +256,12 @@ class _Robot:
         # the heading: the net move of the last step (within it the robot may have stepped
         # back and forth between two ring vertices), else its last segment
         heading = x - self.step_from
-        if np.linalg.norm(heading) <= EPS:
+        if _norm(heading) <= EPS:
             heading = x - self.rec.points[-2] if len(self.rec.points) > 1 else self.goal - x
         if self.rings_near(x):
             self.start_following(LOCAL_MINIMUM, None, heading)
             return
-        if self.target is None or np.linalg.norm(self.target - x) <= EPS:
+        if self.target is None or _norm(self.target - x) <= EPS:
             self.target, self.target_ring = None, -1
         self.mode = "approach"
 
@@ -272,7 +273,7 @@ class _Robot:
         goal) until the boundary is reached, where the walk along the ring begins."""
         x = self.rec.x
         target = self.goal if self.target is None else self.target
-        gap = float(np.linalg.norm(target - x))
+        gap = _norm(target - x)
         a = min(self.step, gap)
         free = self.geo.free_length(x, target, a)
         self.rec.add(x + (target - x) / gap * free, BOUNDARY_FOLLOWING)
@@ -340,7 +341,7 @@ class _Robot:
         """One step toward the point that met the leaving rule, until the robot is nearer
         the goal than d_followed was; motion to goal resumes there."""
         x = self.rec.x
-        gap = float(np.linalg.norm(self.leave_point - x))
+        gap = _norm(self.leave_point - x)
         a = min(self.step, gap)
         if gap > EPS:
             free = self.geo.free_length(x, self.leave_point, a)
