@@ -123,9 +123,14 @@ class Ring:
     def _at(self, s):
         """``point`` without its check, for arc lengths this class has computed."""
         s = np.mod(s, self.length)
-        j = np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, len(self.seg) - 1)
-        t = np.asarray((s - self.cum[j]) / self.seg[j])[..., None]
-        return self.coords[j] + t * (self.coords[j + 1] - self.coords[j])
+        last = len(self.seg) - 1
+        c = self.coords
+        if np.ndim(s) == 0:  # one point (most calls): the same numbers without array overhead
+            j = min(max(int(np.searchsorted(self.cum, s, side="right")) - 1, 0), last)
+            return c[j] + (s - self.cum[j]) / self.seg[j] * (c[j + 1] - c[j])
+        j = np.minimum(np.maximum(np.searchsorted(self.cum, s, side="right") - 1, 0), last)
+        t = ((s - self.cum[j]) / self.seg[j])[..., None]
+        return c[j] + t * (c[j + 1] - c[j])
 
     def project(self, p):
         """Arc length of the ring point nearest to ``p``, and the distance to it."""
