@@ -153,7 +153,7 @@ class Ring:
         if ds < 0:
             inside = inside[::-1]
         # the arc lengths are computed here from the checked s and ds: no check per point
-        pts = np.vstack([self._at(inside).reshape(-1, 2), self._at(s + ds)[None]])
+        pts = np.concatenate((self._at(inside).reshape(-1, 2), self._at(s + ds)[None]))
         return pts, float(np.mod(s + ds, self.length))
 
     def tangent(self, s, h):
@@ -393,7 +393,7 @@ class Geometry:
             hit, which = self.circle_crossings(x, sensor_range)
             pts.append(hit)
             rings.append(self.edge_ring[which])
-        return np.vstack(pts), np.concatenate(rings).astype(int)
+        return np.concatenate(pts), np.concatenate(rings).astype(int)  # (k, 2) blocks
 
     @staticmethod
     def _far_end(d0, d1, dist, nb0, nb1, sin_nb, nb_len):
@@ -426,7 +426,7 @@ class Geometry:
             keep = ok & (t >= 0) & (t <= 1) & ((root > 0) | (sign < 0))
             out.append(a[keep] + t[keep, None] * e[keep])
             which.append(index[keep])
-        return np.vstack(out), np.concatenate(which)
+        return np.concatenate(out), np.concatenate(which)  # (k, 2) blocks
 
     def boundary_distance(self, pts):
         """Distance from each point of ``pts`` (k, 2) to the grown boundary (inf without
@@ -474,7 +474,7 @@ def nearest_on_polyline(path, x):
     a, b = path[:-1], path[1:]
     t, dist = segment_projection(a, b, x)
     k = int(np.argmin(dist))
-    seg = np.linalg.norm(b - a, axis=1)
+    seg = _row_norms(b - a)
     return a[k] + t[k] * (b[k] - a[k]), float(dist[k]), float(seg[:k].sum() + t[k] * seg[k])
 
 

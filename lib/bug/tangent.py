@@ -329,13 +329,13 @@ class _Robot:
         and the leaving rule are then checked there, not only at the step's ends (a goal
         just outside a rounded corner is passed mid-step). Returns the points to walk and
         the arc walked, or ``(pts, None)`` for the whole step."""
-        poly = np.vstack([x, pts])
+        poly = np.concatenate((x[None], pts))  # x (2,), pts (k, 2)
         q, best, arc = nearest_on_polyline(poly, self.goal)
         end = self.dist(poly[-1])
         if best >= end - EPS or best >= self.followed[self.ring_index] - EPS or arc <= EPS:
             return pts, None
-        passed = np.cumsum(np.linalg.norm(np.diff(poly, axis=0), axis=1))
-        return np.vstack([poly[1:][passed < arc - EPS], q]), arc
+        passed = np.cumsum(_row_norms(np.diff(poly, axis=0)))
+        return np.concatenate((poly[1:][passed < arc - EPS], q[None])), arc
 
     def leave(self):
         """One step toward the point that met the leaving rule, until the robot is nearer
