@@ -69,7 +69,7 @@ lock: $(STAMP)
 test: $(STAMP)
 	$(BIN)/ruff check lib tests book
 	$(BIN)/nbstripout --keep-count --verify $(NOTEBOOKS)
-	$(BIN)/python -m pytest -n auto --dist loadfile --durations=5 -m "not chapters"
+	$(BIN)/python -m pytest -n auto --dist loadfile --durations=10 -m "not chapters"
 	$(BIN)/pre-commit run --all-files
 
 # `make book` rereads every page (--all), so that no page keeps outputs that a change has made
