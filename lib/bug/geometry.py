@@ -9,7 +9,6 @@ sight, where the range function of the grown obstacles jumps). ``setup`` checks 
 arguments and its work budget and returns them as a ``Setup``.
 """
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -64,12 +63,6 @@ def clearance_tolerance(safety):
     """
     safety = positive(safety, "safety")
     return float(safety * (1.0 - np.cos(0.75 * np.pi / (2 * QUAD_SEGS))))
-
-
-def _norm(v):
-    """``np.linalg.norm`` of a float vector, the same number (its square root of
-    ``v.dot(v)``) without its dispatch: the planners take thousands a run."""
-    return math.sqrt(v.dot(v))
 
 
 def _row_norms(p):

@@ -25,7 +25,7 @@ import shapely
 from shapely.geometry import LineString, Point
 
 from lib.bug.checks import fast_number, fast_point, fast_positive, instance
-from lib.bug.geometry import EPS, Geometry, Ring, _norm, setup
+from lib.bug.geometry import EPS, Geometry, Ring, setup
 from lib.bug.result import (
     BLOCKED,
     BOUNDARY_FOLLOWING,
@@ -34,6 +34,12 @@ from lib.bug.result import (
     MOTION_TO_GOAL,
     Recorder,
 )
+
+
+def _norm(v):
+    """``np.linalg.norm`` of a float vector, the same number (the square root of
+    ``v.dot(v)``) without its dispatch: a run takes thousands."""
+    return float(np.sqrt(v.dot(v)))
 
 
 def goal_in_reach(geo, x, goal, step):

@@ -1,6 +1,5 @@
 """What a planner did: the path, the mode of each segment, and each mode switch with its cause."""
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -148,7 +147,7 @@ class Recorder:
             mode = choice(mode, "mode", MODES)
         for p in pts:
             gap = p - self.points[-1]
-            if math.sqrt(gap.dot(gap)) > EPS:  # np.linalg.norm's own sum, without its checks
+            if np.sqrt(gap.dot(gap)) > EPS:  # np.linalg.norm's own sum, without its checks
                 if self.modes and mode != self.modes[-1]:
                     self.causes.append(self.cause)
                 self.points.append(np.array(p, dtype=float))

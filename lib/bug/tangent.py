@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from lib.bug.checks import sensor_range as check_range
-from lib.bug.geometry import EPS, _norm, _row_norms, nearest_on_polyline, setup
+from lib.bug.geometry import EPS, nearest_on_polyline, setup
 from lib.bug.planners import direction_rule, goal_in_reach
 from lib.bug.result import (
     BLOCKED,
@@ -30,6 +30,19 @@ rounding of the geometry, far below any step."""
 
 BATCH = 16
 """Candidates checked for clear sight at a time, nearest (by the ordering at hand) first."""
+
+
+def _norm(v):
+    """``np.linalg.norm`` of a float vector, the same number (the square root of
+    ``v.dot(v)``) without its dispatch: a run takes thousands."""
+    return math.sqrt(v.dot(v))
+
+
+def _row_norms(p):
+    """``np.linalg.norm(p, axis=1)`` of a float (k, 2) array, the same numbers (the root of
+    the sum of the two squares), column by column."""
+    p0, p1 = p[:, 0], p[:, 1]
+    return np.sqrt(p0 * p0 + p1 * p1)
 
 
 class _Robot:
