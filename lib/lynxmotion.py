@@ -871,12 +871,14 @@ def ik_explain(position, pitch):
     arcs = merge_arcs(pitch_arcs(p).arcs)
     if len(arcs):
         ends = np.concatenate([arcs[:, 0], arcs[:, 1]])
-        if _on_arcs(arcs, np.asarray(psi)):
-            nearest = dh.wrap(psi)
+        # the pitch as ik takes it, through its sine and cosine (as _on_arcs does)
+        angle = float(np.arctan2(np.sin(psi), np.cos(psi)))
+        if _on_arcs(arcs, np.asarray(angle)):
+            nearest = angle
         else:
             # the nearest end; of two as near (to 1e-9 rad), the lower pitch
             ends = dh.wrap(ends)
-            gap = np.abs(dh.wrap(ends - psi))
+            gap = np.abs(dh.wrap(ends - angle))
             near = gap <= gap.min() + 1e-9
             nearest = ends[near].min()
     else:

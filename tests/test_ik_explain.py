@@ -73,11 +73,16 @@ def test_merged_arcs_are_the_same_set(seed):
         )
 
 
+@pytest.mark.parametrize("huge", [False, True])
 @pytest.mark.parametrize("seed", RNG_SEEDS)
-def test_ik_explain_agrees_with_ik(seed):
+def test_ik_explain_agrees_with_ik(seed, huge):
+    # pitches within a turn, and pitches of 1e3 to 1e50 rad (which ik takes through their
+    # sine and cosine: the explanation must read them the same way)
     rng = np.random.default_rng(200 + seed)
     p = _targets(rng, 200)
     psi = rng.uniform(-np.pi, np.pi, len(p))
+    if huge:
+        psi = rng.choice([-1, 1], len(p)) * 10.0 ** rng.uniform(3, 50, len(p))
     for point, pitch in zip(p, psi, strict=True):
         e = L.ik_explain(point, pitch)
         q = L.ik(point, pitch)
@@ -89,11 +94,13 @@ def test_ik_explain_agrees_with_ik(seed):
         assert_allclose(np.linalg.norm(e.wrist - point, axis=1), L.D5)
         assert_allclose(np.linalg.norm(e.wrist - [0, 0, L.D1], axis=1), e.wrist_distance)
         if e.reason == "reach":
-            assert (e.wrist_distance > L.A3 + L.A4).all() and e.lines
+            assert (e.wrist_distance > L.A3 + L.A4).all()
+            assert e.lines
         if np.isfinite(e.nearest_pitch):
             assert len(L.ik(point, e.nearest_pitch))
-            if len(q):
-                assert_allclose(np.cos(e.nearest_pitch - pitch), 1.0)
+            if len(q):  # solved at the pitch asked for: the nearest pitch is that pitch
+                angle = np.arctan2(np.sin(pitch), np.cos(pitch))
+                assert_allclose(np.cos(e.nearest_pitch - angle), 1.0)
         else:
             assert not len(q) and not len(e.arcs)
         if e.reason == "limits":
