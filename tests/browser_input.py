@@ -68,10 +68,11 @@ SAYS_WHY = r"""
 const SAYS_UNCHANGED = /changes nothing|every planner takes it|here there are none/;
 function saysWhy(svg, label) {
   const name = String(label || '').replace(/\[.*$/, '').trim().toLowerCase();
-  return name !== '' && [...svg.querySelectorAll('.explain text')].some(t => {
-    const said = t.textContent.toLowerCase();
-    return t.getBBox().width > 0 && SAYS_UNCHANGED.test(said) && said.includes(name);
-  });
+  // the explanation's lines read as one text: a sentence may wrap onto the next line
+  const said = [...svg.querySelectorAll('.explain text')]
+    .filter(t => t.getBBox().width > 0)
+    .map(t => t.textContent.toLowerCase().trim()).join(' ');
+  return name !== '' && SAYS_UNCHANGED.test(said) && said.includes(name);
 }
 """
 
