@@ -574,6 +574,15 @@ def test_figure_is_readable_at_the_column_width(case, seed):
         f"texts under {style.FOOTNOTE_PX} px at the column's {style.COLUMN_PX} px: {found['small']}"
     )
     assert not found["legends"], f"a legend covers shares {found['legends']} of the data"
+    if case in FOR_PHONE:
+        assert not found["small on a phone"], (
+            f"texts under {style.PHONE_PX} px on a phone's {style.PHONE_COLUMN_PX} px column:"
+            f" {found['small on a phone']}"
+        )
+
+
+def test_the_figures_made_for_the_phone_are_figures_drawn_here():
+    assert FOR_PHONE <= set(CASES), sorted(FOR_PHONE - set(CASES))
 
 
 # ---------------------------------------------------------------------------------------------

@@ -219,7 +219,8 @@ def test_every_live_and_static_control_has_a_visible_label(bug_panel):
             label = re.search(
                 rf'<label for="{re.escape(ident)}">([^<]+)</label>', panel.static_html
             )
-            assert label and label.group(1).strip(), ident
+            assert label, ident
+            assert label.group(1).strip(), ident
 
 
 # ---------------------------------------------------------------------------------------------
@@ -403,8 +404,10 @@ def test_static_panel_texts_show_at_the_book_s_size_apart_and_inside(name, bug_p
         for t in picture["texts"]:
             assert float(t["font-size"]) * scale >= style.TEXT_PX, (t, state)
         boxes = np.array([_text_box(t) for t in picture["texts"]])
-        assert (boxes[:, 0] >= 0).all() and (boxes[:, 2] <= width).all(), (state, picture["texts"])
-        assert (boxes[:, 1] >= 0).all() and (boxes[:, 3] <= height).all(), (state, picture["texts"])
+        assert (boxes[:, 0] >= 0).all(), (state, picture["texts"])
+        assert (boxes[:, 2] <= width).all(), (state, picture["texts"])
+        assert (boxes[:, 1] >= 0).all(), (state, picture["texts"])
+        assert (boxes[:, 3] <= height).all(), (state, picture["texts"])
         wide = np.minimum(boxes[:, None, 2], boxes[None, :, 2]) - np.maximum(
             boxes[:, None, 0], boxes[None, :, 0]
         )
@@ -450,8 +453,10 @@ def test_static_planner_panel_draws_every_state_whole_above_its_text(bug_panel, 
         _, _, width, height = map(float, picture["viewBox"].split())
         top = min(_text_box(t)[1] for t in picture["texts"])
         pts = np.concatenate([_shape_points(s) for s in picture["shapes"] if s["tag"] != "rect"])
-        assert (pts[:, 0] >= 0).all() and (pts[:, 0] <= width).all(), state
-        assert (pts[:, 1] >= 0).all() and (pts[:, 1] <= top).all(), state
+        assert (pts[:, 0] >= 0).all(), state
+        assert (pts[:, 0] <= width).all(), state
+        assert (pts[:, 1] >= 0).all(), state
+        assert (pts[:, 1] <= top).all(), state
     # the circle of each finite range is drawn (R = 2, the largest, included)
     ranges = drawn[: len(values["world"]) * len(values["sensor_range"])]
     dotted = [any(s.get("stroke-dasharray") == "2 3" for s in p["shapes"]) for p in ranges]
@@ -492,7 +497,9 @@ def test_every_planner_scene_lies_inside_its_own_extent(bug_panel):
         for layer in scene["layers"]:
             for shape in data["layers"][layer]:
                 pts = np.asarray(shape["points"], dtype=float)
-                assert (pts[:, 0] >= x0).all() and (pts[:, 0] <= x1).all(), key
-                assert (pts[:, 1] >= y0).all() and (pts[:, 1] <= y1).all(), key
+                assert (pts[:, 0] >= x0).all(), key
+                assert (pts[:, 0] <= x1).all(), key
+                assert (pts[:, 1] >= y0).all(), key
+                assert (pts[:, 1] <= y1).all(), key
                 circles += shape.get("dash") == "2 3"
     assert circles == len(data["controls"][0]["options"]) * 3 * 3  # worlds, finite R, steps

@@ -529,3 +529,38 @@ def test_the_eliminant_terms_do_not_depend_on_how_often_it_is_sampled(samples):
 def test_the_eliminant_terms_refuse_a_sample_count_out_of_range(samples):
     with pytest.raises(ValueError, match="^samples"):
         Planar3RRR().eliminant_terms([[0.1, 0.2, 0.3]], samples=samples)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_eliminant_from_its_terms_vanishes_at_every_assembly_mode(seed):
+    # F(alpha) = c_0 + 2 Re sum_k c_k e^{ik alpha}, built from eliminant_terms alone, is zero
+    # at the platform angle of every pose the forward kinematics finds (poses drawn in the
+    # workspace, their active angles from the inverse kinematics), and not zero elsewhere
+    robot = Planar3RRR()
+    rng = np.random.default_rng(300 + seed)
+    draws = np.stack(
+        [
+            rng.uniform(0, robot.R, 4000),
+            rng.uniform(-50, 450, 4000),
+            rng.uniform(-np.pi, np.pi, 4000),
+        ],
+        axis=-1,
+    )
+    poses = draws[robot.reachable(draws)][:100]
+    theta = robot.mode_angles(robot.ik(poses).theta, (0, 0, 0))
+    c = robot.eliminant_terms(theta, samples=16)
+    k = np.arange(1, c.shape[1])
+
+    def F(alpha):  # (N, m) angles, each row its own robot pose's eliminant
+        waves = np.exp(1j * k[None, None, :] * alpha[..., None])
+        return c[:, :1].real + 2 * np.real(np.sum(c[:, None, 1:] * waves, axis=-1))
+
+    scale = np.abs(c).max(axis=1, keepdims=True)
+    found = robot.fk_batch(theta)
+    at_poses = np.abs(F(np.where(found.ok, found.poses[..., 2], 0.0))) / scale
+    assert len(poses) == 100
+    assert found.ok[:, 0].all()
+    assert at_poses[found.ok].max() < 1e-8
+    # away from the roots F is not small: the test could tell a wrong scaling of the terms
+    elsewhere = np.abs(F(rng.uniform(-np.pi, np.pi, (len(poses), 50)))) / scale
+    assert np.median(elsewhere) > 1e-3
