@@ -871,8 +871,9 @@ def ik_explain(position, pitch):
     arcs = merge_arcs(pitch_arcs(p).arcs)
     if len(arcs):
         ends = np.concatenate([arcs[:, 0], arcs[:, 1]])
-        # the pitch as ik takes it, through its sine and cosine (as _on_arcs does)
-        angle = float(np.arctan2(np.sin(psi), np.cos(psi)))
+        # the pitch as ik takes it, through its sine and cosine (as _on_arcs does), in
+        # (-pi, pi] as every angle of lib (dh.wrap): -180 deg is told as 180
+        angle = float(dh.wrap(np.arctan2(np.sin(psi), np.cos(psi))))
         if _on_arcs(arcs, np.asarray(angle)):
             nearest = angle
         else:

@@ -81,6 +81,7 @@ def test_ik_explain_agrees_with_ik(seed, huge):
     rng = np.random.default_rng(200 + seed)
     p = _targets(rng, 200)
     psi = rng.uniform(-np.pi, np.pi, len(p))
+    psi[:20] = np.repeat([-np.pi, np.pi], 10)  # the ends of the pitch slider's range
     if huge:
         psi = rng.choice([-1, 1], len(p)) * 10.0 ** rng.uniform(3, 50, len(p))
     for point, pitch in zip(p, psi, strict=True):
@@ -98,6 +99,7 @@ def test_ik_explain_agrees_with_ik(seed, huge):
             assert e.lines
         if np.isfinite(e.nearest_pitch):
             assert len(L.ik(point, e.nearest_pitch))
+            assert -np.pi < e.nearest_pitch <= np.pi  # lib's one convention (dh.wrap)
             if len(q):  # solved at the pitch asked for: the nearest pitch is that pitch
                 angle = np.arctan2(np.sin(pitch), np.cos(pitch))
                 assert_allclose(np.cos(e.nearest_pitch - angle), 1.0)
