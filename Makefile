@@ -179,7 +179,8 @@ pdf: pdf-tools $(STAMP)
 # Every page of the built book in headless Chromium with the network cut off: math typeset,
 # images loaded, animations stepping, widgets drawn, no script errors; axe-core's critical and
 # serious findings, blocks wider than the column at 1280 px and on a phone (390 px, touch),
-# panels and players answering taps. The reading checks first run on pages made to fail them.
+# panels and players answering taps. The reading checks also run on pages made to fail them.
+# The pages are shared out among BROWSER_JOBS browsers (default: the cores + 1, at most 4).
 # axe-core comes from the npm registry at the version and sha512 in tests/axe-core.json (npm
 # pack, into .venv/axe-core; a mismatch stops the target). Screenshots and a report land in
 # book/_build/screenshots.

@@ -40,19 +40,26 @@ scroll sideways, on the phone only, and each is counted in the report: a display
 its own box and the theme's box around a table of many columns. A phone page that scrolls
 sideways fails. On the phone every control of every panel and player is tapped and must
 change the picture (or the drawing says why not), and a page with panels or players where no
-control could be tapped fails. Before the book, these reading checks run on small pages made
-to fail them (see "the checks checked" below); a check that passes one of them stops the run.
+control could be tapped fails. Beside the book, these reading checks run on small pages made
+to fail them (see "the checks checked" below); a check that passes one of them fails the run,
+whatever the book's pages gave. The pages and the self-test's cases are shared out among
+worker processes, each with a browser of its own (BROWSER_JOBS of them; by default one more
+than the cores, at most 4): most of a check is waiting on the browser.
 
 Usage: python tests/browser.py [BUILD_DIR]   (default book/_build/html)
        python tests/browser.py --self-test   (only the checks checked)
 """
 
 import json
+import multiprocessing
+import multiprocessing.util
 import os
 import re
 import socket
 import sys
 import tempfile
+import zlib
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
@@ -475,11 +482,7 @@ def check_phone(browser, path, axe, shots, name):
     page.on("pageerror", lambda e: errors.append(str(e)))
     try:
         page.goto(path.as_uri(), wait_until="load")
-        try:  # a busy machine may keep fonts loading past the wait; the checks below still run
-            page.wait_for_load_state("networkidle", timeout=SETTLE_MS)
-        except PlaywrightTimeout:
-            pass
-        page.wait_for_load_state("load")  # a page that redirects (index.html) has moved on
+        wait_loaded(page)
         settle(page, errors)
         labelled, label_problems = browser_input.labels(page, "390x844")
         violations = run_axe(page, axe)
@@ -609,6 +612,25 @@ def network_problems(net):
     return problems
 
 
+# A page has loaded when its fonts and its images (but those left to load when scrolled to)
+# have, and it is no page that moves on (index.html's refresh)
+LOADED = """() => document.readyState === 'complete' && document.fonts.status === 'loaded'
+  && [...document.images].every(i => i.complete || i.loading === 'lazy')
+  && !document.querySelector('meta[http-equiv="refresh" i]')"""
+
+
+def wait_loaded(page):
+    """Wait until the page has loaded (LOADED), at most SETTLE_MS: a hint, not a verdict (the
+    checks after it wait for what they read). Playwright's "network idle" is no such hint:
+    with every request answered it still waited out its 30 s on a chapter page, one time in
+    two."""
+    try:
+        page.wait_for_function(LOADED, timeout=SETTLE_MS)
+    except PlaywrightTimeout:
+        pass
+    page.wait_for_load_state("load")
+
+
 def settle(page, errors):
     """Wait for the widget views and the static panels to draw; the widget counts."""
     widgets = page.evaluate(WIDGETS)
@@ -645,12 +667,7 @@ def check(browser, path, build, shots, axe):
     loaded = []
     page.on("requestfinished", lambda r: loaded.append(r.url))
     page.goto(path.as_uri(), wait_until="load")
-    # network idle is a hint, not a verdict (as on the phone): on a loaded machine a page of
-    # many frames may not reach it in time; the checks below wait for what they read
-    try:
-        page.wait_for_load_state("networkidle", timeout=SETTLE_MS)
-    except PlaywrightTimeout:
-        pass
+    wait_loaded(page)
     math = page.evaluate(TYPESET)
     widgets = settle(page, errors)
     inputs, input_problems = browser_input.check(page)  # labels, Tab and keys, on a fresh page
@@ -658,7 +675,7 @@ def check(browser, path, build, shots, axe):
     broken_images = page.evaluate(IMAGES)
     animations = check_animations(page)
     name = str(path.relative_to(build)).replace("/", "_").removesuffix(".html")
-    panels, panel_problems = check_panels(page, name, shots, PANEL_RNG)
+    panels, panel_problems = check_panels(page, name, shots, panel_rng(name))
     panel_problems += images_without_alt(page)
     panel_problems += browser_panels.check(page)  # labels, answers, the IK explanation
     module, module_problems = check_module(page)
@@ -739,7 +756,14 @@ def check(browser, path, build, shots, axe):
 # directly on 10,000 random inputs.
 
 STATES = 50
-PANEL_RNG = np.random.default_rng(2026)  # the random slider states, the same on every run
+
+
+def panel_rng(page):
+    """The random slider states of a page's panels: the same on every run, whichever worker
+    checks the page and whenever."""
+    return np.random.default_rng([2026, zlib.crc32(page.encode())])
+
+
 MAX_PAGE_BYTES = 2_000_000
 MODULE_SAMPLES = 10_000
 MODULE_TOL = 1e-9
@@ -1140,7 +1164,7 @@ def reading_lines(report):
 
 
 # ------------------------------------------------------------------ the checks checked
-# Before the book, the reading checks run on small pages built to fail them, each at both
+# Beside the book, the reading checks run on small pages built to fail them, each at both
 # widths: an unlabelled slider, text too faint and a positive tabindex (axe's colour and
 # best-practice rules, on the phone too), an unlabelled slider in a closed solution (axe with
 # the solutions open), one in a frame and a frame axe cannot enter, a code block wider than
@@ -1149,7 +1173,7 @@ def reading_lines(report):
 # table box scrolling on the laptop (allowed on the phone only), a page wider than the phone,
 # and a page that opens a WebRTC connection to a STUN server listening on this machine's
 # loopback, which must be reported, gather no ICE candidate, and send the server nothing;
-# and on one page that passes. A check that passes what it should fail stops the run.
+# and on one page that passes. A check that passes what it should fail fails the run.
 
 SELF_TEST_PAGE = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1"><title>{name}</title>
@@ -1258,9 +1282,10 @@ SELF_TESTS = {  # page: (body, what must be reported at 1280 px, and at 390 px)
 SELF_TESTS_OUTSIDE = {"wide-header": '<header style="width: 1500px">The header</header>'}
 
 
-def reading_problems(browser, path, axe, phone):
+def reading_problems(browser, path, axe, phone, linger=False):
     """axe (solutions closed, then open), the overflow check and the network block on one
-    page at one size, as the book's pages get them."""
+    page at one size, as the book's pages get them; ``linger``: the page keeps its context
+    half a second more, for what it set off (ICE gathering) to be seen."""
     options = PHONE if phone else {"viewport": DESKTOP}
     context, net = offline_context(browser, **options)
     page = context.new_page()
@@ -1269,49 +1294,98 @@ def reading_problems(browser, path, axe, phone):
     problems = axe_problems(run_axe(page, axe), size)
     problems += axe_with_solutions_open(page, axe, size)[1]
     problems += overflow_problems(overflowing(page, phone), size, sideways=phone)
-    page.wait_for_timeout(500)  # what the page set off (ICE gathering) has its time
+    if linger:
+        page.wait_for_timeout(500)
     context.close()
     return problems + network_problems(net)
 
 
-def self_test(browser, axe):
-    """Lines of the self-test's report and whether every check failed what it should."""
-    lines, ok = [], True
-    stun = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # on loopback only
-    stun.bind(("127.0.0.1", 0))
-    stun.settimeout(1.0)
-    with tempfile.TemporaryDirectory() as tmp, stun:
-        for name, (body, *expected) in SELF_TESTS.items():
-            path = Path(tmp) / f"{name}.html"
-            body = body.replace("STUN_PORT", str(stun.getsockname()[1]))
-            outside = SELF_TESTS_OUTSIDE.get(name, "")
-            path.write_text(SELF_TEST_PAGE.format(name=name, body=body, outside=outside))
-            for phone, want in zip((False, True), expected, strict=True):
-                found = reading_problems(browser, path, axe, phone)
-                wants = [want] if isinstance(want, str) else want or []
-                good = all(any(w in f for f in found) for w in wants) if want else not found
-                ok &= good
-                lines.append(
-                    f"self-test {'ok' if good else 'FAIL'}: {name} at"
-                    f" {'390' if phone else '1280'} px: expected"
-                    f" {want or 'no problem'!r}, got {found or 'no problem'}"
-                )
-        packets = []
+def reading_cases(folder, stun_port):
+    """Write the pages of SELF_TESTS into ``folder`` (the WebRTC page asks the loopback STUN
+    server at ``stun_port``); the cases: (name, path, phone, what must be reported, linger)."""
+    cases = []
+    for name, (body, *expected) in SELF_TESTS.items():
+        path = Path(folder) / f"{name}.html"
+        linger = "STUN_PORT" in body
+        body = body.replace("STUN_PORT", str(stun_port))
+        outside = SELF_TESTS_OUTSIDE.get(name, "")
+        path.write_text(SELF_TEST_PAGE.format(name=name, body=body, outside=outside))
+        for phone, want in zip((False, True), expected, strict=True):
+            cases.append((name, str(path), phone, want, linger))
+    return cases
+
+
+def reading_case(browser, axe, name, path, phone, want, linger):
+    """One page of SELF_TESTS at one size: (line, ok)."""
+    found = reading_problems(browser, Path(path), axe, phone, linger)
+    wants = [want] if isinstance(want, str) else want or []
+    good = all(any(w in f for f in found) for w in wants) if want else not found
+    return (
+        f"self-test {'ok' if good else 'FAIL'}: {name} at"
+        f" {'390' if phone else '1280'} px: expected"
+        f" {want or 'no problem'!r}, got {found or 'no problem'}"
+    ), good
+
+
+# ------------------------------------------------------------------ the runs, on every core
+# Each worker process has a browser of its own and takes the next task (a page of the book, at
+# both sizes, or one case of the self-test) when it is done with one: most of a check is
+# waiting on the browser, so the workers keep both the browser and the checks busy.
+_WORKER = {}
+
+
+def jobs():
+    """How many workers: BROWSER_JOBS if set, else one more than the cores (at most 4)."""
+    given = os.environ.get("BROWSER_JOBS", "")
+    if given:
+        if not given.isdigit() or int(given) < 1:
+            raise ValueError(f"BROWSER_JOBS={given!r}: a whole number of at least 1 is needed")
+        return int(given)
+    return min((os.cpu_count() or 1) + 1, 4)
+
+
+def _start_worker(chromium, axe):
+    playwright = sync_playwright().start()
+    browser = playwright.chromium.launch(executable_path=chromium, args=ARGS)
+    _WORKER.update(playwright=playwright, browser=browser, axe=axe)
+    multiprocessing.util.Finalize(None, _stop_worker, exitpriority=10)
+
+
+def _stop_worker():
+    _WORKER.pop("browser").close()
+    _WORKER.pop("playwright").stop()
+
+
+def _task(kind, *args):
+    browser, axe = _WORKER["browser"], _WORKER["axe"]
+    if kind == "page":
+        path, build, shots = map(Path, args)
+        return check(browser, path, build, shots, axe)
+    if kind == "reading":
+        return reading_case(browser, axe, *args)
+    return browser_input.self_test_case(
+        lambda phone: offline_context(browser, **(PHONE if phone else {"viewport": DESKTOP}))[0],
+        *args,
+    )
+
+
+def run_all(chromium, axe, tasks):
+    """Every task, ``jobs()`` at a time, each in a worker's own browser; their results in the
+    order of ``tasks``. A task that raises stops the run with its error."""
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(
+        min(jobs(), len(tasks)),
+        mp_context=context,
+        initializer=_start_worker,
+        initargs=(chromium, axe),
+    ) as pool:
+        futures = [pool.submit(_task, *task) for task in tasks]
         try:
-            while len(packets) < 100:
-                packets.append(stun.recvfrom(2048)[1])
-        except TimeoutError:
-            pass
-    ok &= not packets
-    lines.append(
-        f"self-test {'FAIL' if packets else 'ok'}: webrtc: the loopback STUN server got"
-        f" {len(packets)} packets"
-    )
-    # the controls' checks (labels, Tab, touch) on pages of their own
-    more, more_ok = browser_input.self_test(
-        lambda phone: offline_context(browser, **(PHONE if phone else {"viewport": DESKTOP}))[0]
-    )
-    return lines + more, ok and more_ok
+            return [future.result() for future in futures]
+        except BaseException:
+            for future in futures:
+                future.cancel()
+            raise
 
 
 def main(build=Path("book/_build/html")):
@@ -1323,7 +1397,6 @@ def main(build=Path("book/_build/html")):
     shots.mkdir(parents=True, exist_ok=True)
     for old in shots.glob("*_panel*.png"):  # panel screenshots of an earlier run
         old.unlink()
-    reports = []
     chromium = os.environ.get("CHROMIUM", "")
     if not (chromium and os.access(chromium, os.X_OK)):
         sys.exit(
@@ -1331,16 +1404,36 @@ def main(build=Path("book/_build/html")):
             " which finds one, or set CHROMIUM to a Chromium or Chrome"
         )
     axe = fetch_axe.axe_source(fetch_axe.fetch())
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=ARGS)
-        tested, tested_ok = self_test(browser, axe)
-        print("\n".join(tested))
-        if not tested_ok or only_self_test:
-            browser.close()
-            sys.exit(0 if tested_ok else "the reading checks passed a page made to fail them")
-        for path in pages(build):
-            reports.append(check(browser, path, build, shots, axe))
-        browser.close()
+    # the book's pages first, the largest first, then the self-test's small pages fill in
+    book = [] if only_self_test else sorted(pages(build), key=lambda p: -p.stat().st_size)
+    stun = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # on loopback only
+    stun.bind(("127.0.0.1", 0))
+    stun.settimeout(1.0)
+    with tempfile.TemporaryDirectory() as tmp, stun:
+        reading = reading_cases(tmp, stun.getsockname()[1])
+        inputs = browser_input.self_test_cases(tmp)
+        tasks = [("page", str(p), str(build), str(shots)) for p in book]
+        tasks += [("reading", *case) for case in reading] + [("input", *c) for c in inputs]
+        results = run_all(chromium, axe, tasks)
+        packets = []
+        try:
+            while len(packets) < 100:
+                packets.append(stun.recvfrom(2048)[1])
+        except TimeoutError:
+            pass
+    by_path = dict(zip(book, results[: len(book)], strict=True))
+    reports = [by_path[p] for p in sorted(book)]
+    tested = results[len(book) :]
+    lines = [line for line, _ in tested]
+    lines.append(
+        f"self-test {'FAIL' if packets else 'ok'}: webrtc: the loopback STUN server got"
+        f" {len(packets)} packets"
+    )
+    print("\n".join(lines))
+    if packets or not all(good for _, good in tested):
+        sys.exit("the reading checks passed a page made to fail them")
+    if only_self_test:
+        sys.exit(0)
     weigh(reports)
     lines = []
     for r in reports:

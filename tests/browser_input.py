@@ -38,9 +38,10 @@ panels and players (``declared``); a chapter's page must declare some.
 (see SELF_TESTS), and on a clean page that must pass them all.
 """
 
+import base64
 import io
+import math
 import re
-import tempfile
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -434,19 +435,49 @@ HIDE = (
 
 
 def _union(boxes, view, margin=0):
-    """The box around ``boxes`` (x, y, width, height), ``margin`` wider, inside the window."""
-    x0 = max(0, min(b["x"] for b in boxes) - margin)
-    y0 = max(0, min(b["y"] for b in boxes) - margin)
-    x1 = min(view["width"], max(b["x"] + b["width"] for b in boxes) + margin)
-    y1 = min(view["height"], max(b["y"] + b["height"] for b in boxes) + margin)
+    """The box around ``boxes`` (x, y, width, height), ``margin`` wider, inside the window, on
+    whole pixels (so that a shot of it has a pixel for each)."""
+    x0 = max(0, math.floor(min(b["x"] for b in boxes) - margin))
+    y0 = max(0, math.floor(min(b["y"] for b in boxes) - margin))
+    x1 = min(math.floor(view["width"]), math.ceil(max(b["x"] + b["width"] for b in boxes) + margin))
+    y1 = min(
+        math.floor(view["height"]), math.ceil(max(b["y"] + b["height"] for b in boxes) + margin)
+    )
     if x1 - x0 < 1 or y1 - y0 < 1:
         return None
     return {"x": x0, "y": y0, "width": x1 - x0, "height": y1 - y0}
 
 
+# What _shot keeps still: no transition, animation or blinking caret moves a pixel between
+# two shots (once per page, as Playwright's screenshot(animations="disabled", caret="hide")
+# would do on every shot, at three times the cost)
+STILL = """() => {
+  const scroll = {x: visualViewport.pageLeft, y: visualViewport.pageTop};
+  if (document.getElementById('input-still')) return scroll;
+  const s = document.createElement('style');
+  s.id = 'input-still';
+  s.textContent = '*, *::before, *::after { transition: none !important;'
+    + ' animation: none !important; caret-color: transparent !important; }';
+  document.head.appendChild(s);
+  return scroll;
+}"""
+_SESSIONS = {}  # page: its DevTools session
+
+
 def _shot(page, clip):
-    """The window's pixels in ``clip``, one per CSS pixel, as an array of luminances."""
-    png = page.screenshot(clip=clip, scale="css", animations="disabled", caret="hide")
+    """The window's pixels in ``clip``, one per CSS pixel, as an array of luminances (taken
+    through the DevTools protocol, as PNG: exactly the pixels)."""
+    if page not in _SESSIONS:
+        for old in [p for p in _SESSIONS if p.is_closed()]:
+            del _SESSIONS[old]
+        _SESSIONS[page] = page.context.new_cdp_session(page)
+    scroll = page.evaluate(STILL)  # the protocol's clip is on the page, not the window
+    place = {"x": clip["x"] + scroll["x"], "y": clip["y"] + scroll["y"]}
+    shot = _SESSIONS[page].send(
+        "Page.captureScreenshot",
+        {"format": "png", "clip": {**clip, **place, "scale": 1}, "optimizeForSpeed": True},
+    )
+    png = base64.b64decode(shot["data"])
     rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float) / 255
     linear = np.where(rgb <= 0.03928, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
     return linear @ np.array([0.2126, 0.7152, 0.0722])
@@ -857,7 +888,17 @@ def check_touch(page):
             if at.get("why"):
                 return False  # the picture stays the same: reported as such
             page.touchscreen.tap(at["x"], at["y"])
-            page.wait_for_timeout(TAP_WAIT_MS)
+            if step == "key" and not info["act"]:  # a panel's control: until it draws anew
+                try:
+                    page.wait_for_function(
+                        "([k, src]) => {" + JS + "; return picture(controls()[k]).shown !== src; }",
+                        arg=[k, info["before"]["shown"]],
+                        timeout=TAP_WAIT_MS,
+                    )
+                except Exception:  # noqa: BLE001 - unchanged: _operate reports it
+                    pass
+            else:  # a player's button (which may be playing already) has its time
+                page.wait_for_timeout(TAP_WAIT_MS)
             if info["tag"] == "select" and step == "key":
                 # a tap opens the phone's own list of options, which a page cannot reach;
                 # the tap must have focused the select, then the next option is picked
@@ -1211,27 +1252,30 @@ def _run_check(new_context, path, run):
         context.close()
 
 
-def self_test(new_context):
-    """Every check on the pages of SELF_TESTS; ``new_context(phone)`` opens a browser
-    context cut off from the network, a phone's or the laptop's. Returns (lines, ok)."""
+def self_test_cases(folder):
+    """Write the pages of SELF_TESTS into ``folder``; the cases, one per check that each page
+    gets: (name, path, run, what must be reported)."""
     parts = _self_test_parts()
-    lines, ok = [], True
-    with tempfile.TemporaryDirectory() as tmp:
-        for name, (fault, runs, want, *panel) in SELF_TESTS.items():
-            path = Path(tmp) / f"{name}.html"
-            page_parts = {**parts, "panel": parts[panel[0]] if panel else parts["panel"]}
-            del page_parts["scenes"]
-            path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **page_parts))
-            for run in runs:
-                found = _run_check(new_context, path, run)
-                good = any(want in f for f in found) if want else not found
-                shown = [f for f in found if want and want in f][:1] or found[:2]
-                ok &= good
-                lines.append(
-                    f"self-test {'ok' if good else 'FAIL'}: {name}, {run}: expected"
-                    f" {want or 'no problem'!r}, got {shown or 'no problem'}"
-                )
-    return lines, ok
+    cases = []
+    for name, (fault, runs, want, *panel) in SELF_TESTS.items():
+        path = Path(folder) / f"{name}.html"
+        page_parts = {**parts, "panel": parts[panel[0]] if panel else parts["panel"]}
+        del page_parts["scenes"]
+        path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **page_parts))
+        cases += [(name, str(path), run, want) for run in runs]
+    return cases
+
+
+def self_test_case(new_context, name, path, run, want):
+    """One check on one page of SELF_TESTS; ``new_context(phone)`` opens a browser context
+    cut off from the network, a phone's or the laptop's. Returns (line, ok)."""
+    found = _run_check(new_context, Path(path), run)
+    good = any(want in f for f in found) if want else not found
+    shown = [f for f in found if want and want in f][:1] or found[:2]
+    return (
+        f"self-test {'ok' if good else 'FAIL'}: {name}, {run}: expected"
+        f" {want or 'no problem'!r}, got {shown or 'no problem'}"
+    ), good
 
 
 def report_line(desktop, phone):
