@@ -1410,8 +1410,10 @@ def main(build=Path("book/_build/html")):
     stun.bind(("127.0.0.1", 0))
     stun.settimeout(1.0)
     with tempfile.TemporaryDirectory() as tmp, stun:
-        reading = reading_cases(tmp, stun.getsockname()[1])
-        inputs = browser_input.self_test_cases(tmp)
+        (Path(tmp) / "reading").mkdir()
+        (Path(tmp) / "input").mkdir()  # each has a page named clean
+        reading = reading_cases(Path(tmp) / "reading", stun.getsockname()[1])
+        inputs = browser_input.self_test_cases(Path(tmp) / "input")
         tasks = [("page", str(p), str(build), str(shots)) for p in book]
         tasks += [("reading", *case) for case in reading] + [("input", *c) for c in inputs]
         results = run_all(chromium, axe, tasks)

@@ -448,36 +448,43 @@ def _union(boxes, view, margin=0):
     return {"x": x0, "y": y0, "width": x1 - x0, "height": y1 - y0}
 
 
-# What _shot keeps still: no transition, animation or blinking caret moves a pixel between
-# two shots (once per page, as Playwright's screenshot(animations="disabled", caret="hide")
-# would do on every shot, at three times the cost)
+# What _shot keeps still while the controls' checks run: no transition, animation or blinking
+# caret moves a pixel between two shots (as Playwright's screenshot(animations="disabled",
+# caret="hide") does for each shot, at three times the cost); UNSTILL takes it away after them
 STILL = """() => {
-  const scroll = {x: visualViewport.pageLeft, y: visualViewport.pageTop};
-  if (document.getElementById('input-still')) return scroll;
+  const at = {x: visualViewport.pageLeft, y: visualViewport.pageTop, ratio: devicePixelRatio};
+  if (document.getElementById('input-still')) return at;
   const s = document.createElement('style');
   s.id = 'input-still';
   s.textContent = '*, *::before, *::after { transition: none !important;'
     + ' animation: none !important; caret-color: transparent !important; }';
   document.head.appendChild(s);
-  return scroll;
+  return at;
 }"""
+UNSTILL = "() => { const s = document.getElementById('input-still'); if (s) s.remove(); }"
 _SESSIONS = {}  # page: its DevTools session
 
 
 def _shot(page, clip):
-    """The window's pixels in ``clip``, one per CSS pixel, as an array of luminances (taken
-    through the DevTools protocol, as PNG: exactly the pixels)."""
-    if page not in _SESSIONS:
-        for old in [p for p in _SESSIONS if p.is_closed()]:
-            del _SESSIONS[old]
-        _SESSIONS[page] = page.context.new_cdp_session(page)
-    scroll = page.evaluate(STILL)  # the protocol's clip is on the page, not the window
-    place = {"x": clip["x"] + scroll["x"], "y": clip["y"] + scroll["y"]}
-    shot = _SESSIONS[page].send(
-        "Page.captureScreenshot",
-        {"format": "png", "clip": {**clip, **place, "scale": 1}, "optimizeForSpeed": True},
-    )
-    png = base64.b64decode(shot["data"])
+    """The window's pixels in ``clip``, one per CSS pixel, as an array of luminances: taken
+    through the DevTools protocol, as PNG (exactly the pixels), where a CSS pixel is a pixel of
+    the screen; on a screen of more (the phone's), by Playwright, which keeps the page's pixel
+    ratio (a capture by the protocol at one pixel per CSS pixel would leave it at 1)."""
+    at = page.evaluate(STILL)
+    if at["ratio"] != 1:
+        png = page.screenshot(clip=clip, scale="css", animations="disabled", caret="hide")
+    else:
+        if page not in _SESSIONS:
+            for old in [p for p in _SESSIONS if p.is_closed()]:
+                del _SESSIONS[old]
+            _SESSIONS[page] = page.context.new_cdp_session(page)
+        # the protocol's clip is on the page, not in the window
+        place = {"x": clip["x"] + at["x"], "y": clip["y"] + at["y"], "scale": 1}
+        shot = _SESSIONS[page].send(
+            "Page.captureScreenshot",
+            {"format": "png", "clip": {**clip, **place}, "optimizeForSpeed": True},
+        )
+        png = base64.b64decode(shot["data"])
     rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float) / 255
     linear = np.where(rgb <= 0.03928, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
     return linear @ np.array([0.2126, 0.7152, 0.0722])
@@ -549,6 +556,7 @@ def labels(page, size):
         pixels = [drawn(page, k) for k in range(len(found))]
     finally:
         style.evaluate("s => s.remove()")
+        page.evaluate(UNSTILL)
         page.evaluate("() => window.scrollTo(0, 0)")
     inks = [
         share
@@ -674,6 +682,8 @@ WALK_END = """() => {
     if (b.getAttribute('aria-label') === 'Pause') b.click(); });
   if (document.activeElement) document.activeElement.blur();
   window.scrollTo(0, 0);
+  const s = document.getElementById('input-still');
+  if (s) s.remove();
 }"""
 
 
