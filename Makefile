@@ -26,21 +26,26 @@ all: test book
 
 venv: $(STAMP)
 
-# A venv built from another lock is built afresh, so that it holds exactly this lock (pip
-# would add and upgrade but never remove). Every file installed is one whose hash the lock
-# holds: the locked build backend (setuptools) goes in first, and a package that PyPI ships
-# only as source is built with it (--no-build-isolation), not with an unhashed download.
+# A venv built from another lock is built afresh, so that it holds exactly this lock (an
+# install would add and upgrade but never remove). Every file installed is one whose hash the
+# lock holds: pip installs the locked uv, which installs the rest (all at once: 15 s where pip
+# took about 2 minutes); the locked build backend (setuptools) goes in first, and a package
+# that PyPI ships only as source is built with it (--no-build-isolation), not with an
+# unhashed download.
+UV := $(BIN)/uv pip install --quiet --no-config --python $(BIN)/python
 $(STAMP): $(LOCK) $(NODEPS) pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11))' || \
 		{ echo "Python 3.11 or newer is needed (found $$($(PYTHON) --version))"; exit 1; }
 	@if [ -d $(VENV) ] && ! cat $(LOCK) $(NODEPS) | cmp -s - $(VENV)/.lock; then \
 		echo "the lock changed: building .venv afresh"; rm -rf $(VENV); fi
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	awk '/^uv==/ {p = 1} p {print} p && !/\\$$/ {p = 0}' $(LOCK) > $(VENV)/uv.txt
 	awk '/^setuptools==/ {p = 1} p {print} p && !/\\$$/ {p = 0}' $(LOCK) > $(VENV)/backend.txt
-	$(BIN)/python -m pip install --quiet --require-hashes --no-deps -r $(VENV)/backend.txt
-	$(BIN)/python -m pip install --quiet --require-hashes --no-build-isolation -r $(LOCK)
-	$(BIN)/python -m pip install --quiet --require-hashes --no-deps -r $(NODEPS)
-	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e ".[plot,widgets]"
+	$(BIN)/python -m pip install --quiet --require-hashes --no-deps -r $(VENV)/uv.txt
+	$(UV) --require-hashes --no-deps -r $(VENV)/backend.txt
+	$(UV) --require-hashes --no-build-isolation -r $(LOCK)
+	$(UV) --require-hashes --no-deps -r $(NODEPS)
+	$(UV) --no-deps --no-build-isolation -e ".[plot,widgets]"
 	@# build matplotlib's font cache now, so its notice never lands in a notebook's output
 	$(BIN)/python -c 'import matplotlib.pyplot'
 	mkdir -p $(IPYTHONDIR)/profile_default
