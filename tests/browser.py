@@ -622,8 +622,7 @@ LOADED = """() => document.readyState === 'complete' && document.fonts.status ==
 def wait_loaded(page):
     """Wait until the page has loaded (LOADED), at most SETTLE_MS: a hint, not a verdict (the
     checks after it wait for what they read). Playwright's "network idle" is no such hint:
-    with every request answered it still waited out its 30 s on a chapter page, one time in
-    two."""
+    with every request answered it still waited out its 30 s on 6 of 8 loads of chapter 2."""
     try:
         page.wait_for_function(LOADED, timeout=SETTLE_MS)
     except PlaywrightTimeout:
