@@ -1009,10 +1009,13 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         LABEL_AT,
         "type of 11 px, under 12 px",
     ),
-    "label-scaled-panel": (  # every label drawn at 0.7 of its 16 px type: 11.2 px
-        "<style>.book-panel .panel-controls{transform:scale(.7);transform-origin:0 0}</style>",
+    # every label drawn at 0.74 of its 16 px type: 11.8 px, in a box still 12 px high or more
+    # (a text's box is 1.06 to 1.19 times its type in the fonts a Chromium falls back on, as
+    # measured on two machines, so at 0.7 the box check answered first on one of them)
+    "label-scaled-panel": (
+        "<style>.book-panel .panel-controls{transform:scale(.74);transform-origin:0 0}</style>",
         LABEL_AT,
-        "type of 11.2 px, under 12 px",
+        "type of 11.8 px, under 12 px",
     ),
     "label-zoomed-panel": (
         "<style>.book-panel .panel-controls{zoom:.7}</style>",
