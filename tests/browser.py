@@ -202,10 +202,10 @@ PHONE = {
 
 # ------------------------------------------------------------------ reading: axe and layout
 # axe-core (pinned and sha512-checked by tests/fetch_axe.py, injected here, never part of the
-# book) runs on every page at both sizes, with the solutions closed and again open; a
-# violation of impact "critical" or "serious" fails the page. At both sizes no block may be
-# wider than its column, clipped, or scrolling in itself, and on the phone the page may not
-# scroll sideways.
+# book) runs on every page at both sizes, with the solutions closed and again on the
+# solutions, opened; a violation of impact "critical" or "serious" fails the page. At both
+# sizes no block may be wider than its column, clipped, or scrolling in itself, and on the
+# phone the page may not scroll sideways.
 
 AXE_IMPACTS = ("critical", "serious")
 # The same rules at both widths: all of axe's (WCAG A and AA, and its best practices, colour
@@ -220,8 +220,9 @@ AXE_OPTIONS = {
 # preload: false keeps axe from fetching the page's stylesheets by XMLHttpRequest, which a
 # file:// page refuses (a console error and failed requests that would fail every page); the
 # one rule that needs them (css-orientation-lock) is then left incomplete.
-AXE_RUN = """async options => {
-  const r = await axe.run(document, {...options, preload: false, resultTypes: ['violations']});
+AXE_RUN = """async ([context, options]) => {
+  const r = await axe.run(context || document,
+                          {...options, preload: false, resultTypes: ['violations']});
   return r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
     targets: v.nodes.map(n => n.target.join(' '))}));
 }"""
@@ -237,9 +238,11 @@ AXE_FRAMES = """() => {
 }"""
 
 
-def run_axe(page, axe):
+def run_axe(page, axe, context=None):
     """Every axe violation on the page and in its frames as they stand: id, impact, help,
-    target selectors (a frame's nodes are named through it)."""
+    target selectors (a frame's nodes are named through it). ``context``, a CSS selector,
+    audits only what it selects (with the whole page around it: an id is still checked
+    against every other on the page, a colour against what lies behind it)."""
     unreached = []
     for frame in page.frames:
         try:
@@ -249,7 +252,7 @@ def run_axe(page, axe):
                 raise PlaywrightError("axe did not load")
         except PlaywrightError as e:
             unreached.append(f"{frame.url[:60]} ({str(e).splitlines()[0][:60]})")
-    violations = page.evaluate(AXE_RUN, AXE_OPTIONS)
+    violations = page.evaluate(AXE_RUN, [context, AXE_OPTIONS])
     if unreached:  # axe itself names them frame-tested too, when it waited for them in vain
         violations.append(
             {
@@ -446,9 +449,10 @@ def overflow_problems(found, size, sideways=False):
 
 
 # every worked solution still closed is opened (one already open is left so); the counts
-OPEN_SOLUTIONS = """async () => {
+SOLUTION_BLOCKS = "div.solution.dropdown"
+OPEN_SOLUTIONS = """async selector => {
   const shown = el => el && el.getClientRects().length > 0 && el.offsetHeight > 0;
-  const blocks = [...document.querySelectorAll('div.solution.dropdown')];
+  const blocks = [...document.querySelectorAll(selector)];
   for (const b of blocks) if (!shown(b.querySelector('section')))
     (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click();
   await new Promise(r => setTimeout(r, 500));
@@ -459,9 +463,11 @@ OPEN = "with the solutions open"
 
 
 def axe_with_solutions_open(page, axe, size):
-    """Open every worked solution and run axe again: what a closed one holds is audited too.
-    The violations (None on a page without solutions) and the problems."""
-    opened = page.evaluate(OPEN_SOLUTIONS)
+    """Open every worked solution and run axe on the solutions: what a closed one holds is
+    audited too. The rest of the page, which opening them does not change, was audited with
+    them closed (the page-level rules, a landmark or the title, run only then). The
+    violations (None on a page without solutions) and the problems."""
+    opened = page.evaluate(OPEN_SOLUTIONS, SOLUTION_BLOCKS)
     if not opened["solutions"]:
         return None, []
     problems = []
@@ -470,7 +476,7 @@ def axe_with_solutions_open(page, axe, size):
             f"{opened['solutions'] - opened['open']} of {opened['solutions']} solutions"
             f" still closed for axe at {size}"
         )
-    violations = run_axe(page, axe)
+    violations = run_axe(page, axe, SOLUTION_BLOCKS)
     return violations, problems + axe_problems(violations, f"{size} {OPEN}")
 
 
