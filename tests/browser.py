@@ -29,7 +29,7 @@ move, and a report go to ``book/_build/screenshots/``.
 Every page is also read at 1280x900 and on a phone (390x844, touch, a mobile viewport; its own
 context, as cut off). axe-core (pinned, see tests/fetch_axe.py) runs at both sizes with the
 same rules, all of axe's (WCAG A and AA and its best practices, colour contrast among them),
-twice: as the page loads and again with every worked solution opened; it enters every frame
+twice: on the page as it loads and again on every worked solution, opened; it enters every frame
 of the page, and a critical or serious violation fails the page, as does a frame axe could
 not audit. At both sizes a code block, output, table, image, figure, panel, player,
 admonition or inline formula reaching past its column fails the page, and so does any box in
