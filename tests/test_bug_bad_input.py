@@ -38,6 +38,8 @@ GOOD = dict(
     max_steps=2000,
     sensor_range=1.0,
     n_rays=36,
+    spacing=0.1,
+    n_bins=36,
     jump=0.2,
     n=3,
     seed=0,
@@ -54,6 +56,7 @@ CALLS = {
     bug.tangent_bug: ["obstacles", "start", "goal", "step", "safety", "max_steps", "sensor_range"],
     bug.shortest_path: ["obstacles", "start", "goal", "safety"],
     bug.scan: ["obstacles", "x", "n_rays", "sensor_range"],
+    bug.sampled_scan: ["obstacles", "x", "spacing", "n_bins", "sensor_range"],
     bug.endpoints: ["x", "angles", "ranges", "jump"],
     bug.random_obstacles: ["start", "goal", "n", "seed", "radius", "gap", "clearance"],
     bug.clearance: ["path", "obstacles"],
@@ -99,7 +102,7 @@ def test_a_bad_value_gives_an_answer_or_an_error_naming_the_argument(f, name, i)
 
 
 def test_the_family_reaches_every_kind_of_fault():
-    # of the 640 probes, some are refused as a wrong type and some as a wrong value
+    # of the 768 probes, some are refused as a wrong type and some as a wrong value
     kinds = set()
     for f, name, i in CASES[:200]:
         values = {n: GOOD[n] for n in CALLS[f]}

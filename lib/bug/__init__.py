@@ -6,7 +6,8 @@ a goal; lengths are in the world's own unit. Obstacles may touch or overlap: the
 meets their union. The rooms:
 
 - ``worlds``: ``World``, the named worlds and the random obstacle generator;
-- ``sensor``: the exact ray-cast ``scan`` and the intervals of continuity (``endpoints``);
+- ``sensor``: the exact ray-cast ``scan``, the report's sampled sensor (``sampled_scan``) and
+  the intervals of continuity (``endpoints``);
 - ``checks``: the input checks of the bug package (on top of ``lib._checks``);
 - ``geometry``: the obstacles grown by the safety distance (``Geometry``, ``Ring``), the
   checked arguments of a planner (``setup`` -> ``Setup``), ``clearance`` of a path;
@@ -45,7 +46,7 @@ from lib.bug.result import (
     BugResult,
     Recorder,
 )
-from lib.bug.sensor import cast_rays, endpoints, polygon_edges, ray_hits, scan
+from lib.bug.sensor import cast_rays, endpoints, polygon_edges, ray_hits, sampled_scan, scan
 from lib.bug.shortest import ShortestPath, shortest_path
 from lib.bug.tangent import tangent_bug
 from lib.bug.worlds import (
@@ -98,6 +99,7 @@ __all__ = [
     "report_world",
     "run_planners",
     "safety_rings",
+    "sampled_scan",
     "scan",
     "setup",
     "shortest_path",

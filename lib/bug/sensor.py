@@ -1,7 +1,9 @@
-"""The range sensor rho_R(x, theta) of eqs 3.1-3.2 and the intervals of continuity (§3.1)."""
+"""The range sensor rho_R(x, theta) of eqs 3.1-3.2, the report's sampled sensor (§3.3) and
+the intervals of continuity (§3.1)."""
 
 import numpy as np
 
+from lib._checks import MAX_VALUES
 from lib.bug.checks import (
     LIMIT,
     array,
@@ -17,6 +19,10 @@ from lib.obstacles import segment_projection
 CHUNK = 1 << 20
 """Largest number of ray-edge pairs one vectorised pass of ``cast_rays`` holds in memory;
 more rays, positions or edges are cast in chunks of this size (bounded memory)."""
+
+MAX_SAMPLES = MAX_VALUES // 8
+"""Most wall samples ``sampled_scan`` takes (2.5 million): each holds about eight numbers of
+working memory, so its largest working set stays within lib's budget ``MAX_VALUES``."""
 
 
 def polygon_edges(obstacles):
@@ -172,6 +178,85 @@ def scan(obstacles, x, n_rays=360, sensor_range=np.inf):
     sensor_range = check_range(sensor_range)
     angles = 2 * np.pi * np.arange(n_rays) / n_rays
     return angles, cast_rays(_polygon_edges(obstacles), x, angles, sensor_range)[0]
+
+
+def sampled_scan(obstacles, x, spacing=0.1, n_bins=360, sensor_range=np.inf):
+    """The report's range sensor (§3.3, erratum E13): the nearest wall sample per direction
+    bin, a sensor that sees through walls.
+
+    Each polygon edge from vertex ``a`` to vertex ``b`` of length ``L`` holds
+    ``k = max(floor(L / spacing), 1)`` samples ``a + (i / k) (b - a)``, ``i = 0 ... k - 1``
+    (its start vertex, then every ``L / k >= spacing``; an edge shorter than ``spacing`` keeps
+    only its start vertex). Bin ``j`` is centred on ``2 pi j / n_bins``, the angle of
+    ``scan``'s ray ``j`` when ``n_rays = n_bins``, and is ``2 pi / n_bins`` wide: a sample
+    falls into the bin whose centre is nearest its direction from ``x`` (a direction exactly
+    on a border goes where ``numpy.round`` rounds a half, to even; a sample at ``x`` itself
+    falls into bin 0). Each bin reports the distance from ``x`` to its nearest sample within
+    ``sensor_range`` (inclusive), ``inf`` for none.
+
+    Unlike ``scan``, a sample counts whether or not a nearer wall stands between it and ``x``:
+    where the near wall has no sample in a bin the sensor reports a point on a wall behind
+    it, and a bin that holds no sample reports ``inf`` though a wall crosses it. A reading is
+    the distance to a point on a wall, so it is never nearer than ``scan``'s first hit along
+    that point's own direction.
+
+    Parameters
+    ----------
+    obstacles : sequence of (k, 2) arrays
+    x : array_like, shape (2,)
+    spacing : float, > 0
+        The least distance between samples along an edge (world units).
+    n_bins : int, 1 ... 100000
+    sensor_range : float, >= 0, may be inf
+
+    Returns
+    -------
+    ranges : ndarray, shape (n_bins,)
+
+    Raises
+    ------
+    ValueError, TypeError
+        For a bad argument (a wrong type gives ``TypeError``), named; ``ValueError`` naming
+        ``spacing`` when it would take more than ``MAX_SAMPLES`` samples.
+
+    Bin 0 sees the far corners (3, +-1) of a wall through its near face, where ``scan``'s
+    ray 0 stops at 2:
+
+    >>> wall = [[(2, -1), (3, -1), (3, 1), (2, 1)]]
+    >>> np.round(sampled_scan(wall, (0, 0), spacing=5.0, n_bins=8), 3).tolist()
+    [3.162, 2.236, inf, inf, inf, inf, inf, 2.236]
+    """
+    obstacles = check_obstacles(obstacles)
+    x = point(x, "x")
+    spacing = positive(spacing, "spacing")
+    n_bins = count(n_bins, "n_bins", minimum=1, maximum=100_000)
+    sensor_range = check_range(sensor_range)
+    d = _wall_samples(_polygon_edges(obstacles), spacing) - x
+    dist = np.hypot(d[:, 0], d[:, 1])
+    turns = np.arctan2(d[:, 1], d[:, 0]) / (2 * np.pi)  # the direction in turns, [-1/2, 1/2]
+    bins = np.round(turns * n_bins).astype(int) % n_bins
+    seen = dist <= sensor_range
+    ranges = np.full(n_bins, np.inf)
+    np.minimum.at(ranges, bins[seen], dist[seen])
+    return ranges
+
+
+def _wall_samples(edges, spacing):
+    """The samples of ``sampled_scan`` on edges (E, 2, 2), as (N, 2), edge by edge."""
+    a = edges[:, 0]
+    e = edges[:, 1] - a
+    with np.errstate(over="ignore"):  # a tiny spacing asks for inf samples, refused below
+        per_edge = np.maximum(np.floor(np.hypot(e[:, 0], e[:, 1]) / spacing), 1.0)
+    if not per_edge.sum() <= MAX_SAMPLES:
+        raise ValueError(
+            f"spacing {spacing:g} asks for {per_edge.sum():.3g} wall samples, more than the "
+            f"limit of {MAX_SAMPLES} (a larger spacing)"
+        )
+    k = per_edge.astype(int)
+    edge = np.repeat(np.arange(len(k)), k)
+    i = np.arange(k.sum()) - np.repeat(np.cumsum(k) - k, k)  # the sample's place on its edge
+    t = i * (1.0 / k)[edge]  # as numpy.linspace(0, 1, k, endpoint=False) makes them
+    return a[edge] + t[:, None] * e[edge]
 
 
 def endpoints(x, angles, ranges, *, jump=0.2, obstacles=None):
