@@ -29,7 +29,7 @@ move, and a report go to ``book/_build/screenshots/``.
 Every page is also read at 1280x900 and on a phone (390x844, touch, a mobile viewport; its own
 context, as cut off). axe-core (pinned, see tests/fetch_axe.py) runs at both sizes with the
 same rules, all of axe's (WCAG A and AA and its best practices, colour contrast among them),
-twice: on the page as it loads and again on every worked solution, opened; it enters every frame
+twice: as the page loads and again with every worked solution opened; it enters every frame
 of the page, and a critical or serious violation fails the page, as does a frame axe could
 not audit. At both sizes a code block, output, table, image, figure, panel, player,
 admonition or inline formula reaching past its column fails the page, and so does any box in
@@ -202,10 +202,10 @@ PHONE = {
 
 # ------------------------------------------------------------------ reading: axe and layout
 # axe-core (pinned and sha512-checked by tests/fetch_axe.py, injected here, never part of the
-# book) runs on every page at both sizes, with the solutions closed and again on the
-# solutions, opened; a violation of impact "critical" or "serious" fails the page. At both
-# sizes no block may be wider than its column, clipped, or scrolling in itself, and on the
-# phone the page may not scroll sideways.
+# book) runs on every page at both sizes, with the solutions closed and again open; a
+# violation of impact "critical" or "serious" fails the page. At both sizes no block may be
+# wider than its column, clipped, or scrolling in itself, and on the phone the page may not
+# scroll sideways.
 
 AXE_IMPACTS = ("critical", "serious")
 # The same rules at both widths: all of axe's (WCAG A and AA, and its best practices, colour
@@ -220,9 +220,8 @@ AXE_OPTIONS = {
 # preload: false keeps axe from fetching the page's stylesheets by XMLHttpRequest, which a
 # file:// page refuses (a console error and failed requests that would fail every page); the
 # one rule that needs them (css-orientation-lock) is then left incomplete.
-AXE_RUN = """async ([context, options]) => {
-  const r = await axe.run(context || document,
-                          {...options, preload: false, resultTypes: ['violations']});
+AXE_RUN = """async options => {
+  const r = await axe.run(document, {...options, preload: false, resultTypes: ['violations']});
   return r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
     targets: v.nodes.map(n => n.target.join(' '))}));
 }"""
@@ -238,11 +237,9 @@ AXE_FRAMES = """() => {
 }"""
 
 
-def run_axe(page, axe, context=None):
+def run_axe(page, axe):
     """Every axe violation on the page and in its frames as they stand: id, impact, help,
-    target selectors (a frame's nodes are named through it). ``context``, a CSS selector,
-    audits only what it selects (with the whole page around it: an id is still checked
-    against every other on the page, a colour against what lies behind it)."""
+    target selectors (a frame's nodes are named through it)."""
     unreached = []
     for frame in page.frames:
         try:
@@ -252,7 +249,7 @@ def run_axe(page, axe, context=None):
                 raise PlaywrightError("axe did not load")
         except PlaywrightError as e:
             unreached.append(f"{frame.url[:60]} ({str(e).splitlines()[0][:60]})")
-    violations = page.evaluate(AXE_RUN, [context, AXE_OPTIONS])
+    violations = page.evaluate(AXE_RUN, AXE_OPTIONS)
     if unreached:  # axe itself names them frame-tested too, when it waited for them in vain
         violations.append(
             {
@@ -449,10 +446,9 @@ def overflow_problems(found, size, sideways=False):
 
 
 # every worked solution still closed is opened (one already open is left so); the counts
-SOLUTION_BLOCKS = "div.solution.dropdown"
-OPEN_SOLUTIONS = """async selector => {
+OPEN_SOLUTIONS = """async () => {
   const shown = el => el && el.getClientRects().length > 0 && el.offsetHeight > 0;
-  const blocks = [...document.querySelectorAll(selector)];
+  const blocks = [...document.querySelectorAll('div.solution.dropdown')];
   for (const b of blocks) if (!shown(b.querySelector('section')))
     (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click();
   await new Promise(r => setTimeout(r, 500));
@@ -463,11 +459,9 @@ OPEN = "with the solutions open"
 
 
 def axe_with_solutions_open(page, axe, size):
-    """Open every worked solution and run axe on the solutions: what a closed one holds is
-    audited too. The rest of the page, which opening them does not change, was audited with
-    them closed (the page-level rules, a landmark or the title, run only then). The
-    violations (None on a page without solutions) and the problems."""
-    opened = page.evaluate(OPEN_SOLUTIONS, SOLUTION_BLOCKS)
+    """Open every worked solution and run axe again: what a closed one holds is audited too.
+    The violations (None on a page without solutions) and the problems."""
+    opened = page.evaluate(OPEN_SOLUTIONS)
     if not opened["solutions"]:
         return None, []
     problems = []
@@ -476,7 +470,7 @@ def axe_with_solutions_open(page, axe, size):
             f"{opened['solutions'] - opened['open']} of {opened['solutions']} solutions"
             f" still closed for axe at {size}"
         )
-    violations = run_axe(page, axe, SOLUTION_BLOCKS)
+    violations = run_axe(page, axe)
     return violations, problems + axe_problems(violations, f"{size} {OPEN}")
 
 
