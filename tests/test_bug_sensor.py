@@ -407,3 +407,24 @@ def test_a_bad_argument_is_refused_by_name(name, value, error):
     args[name] = value
     with pytest.raises(error, match=rf"^{name}\b"):
         bug.sampled_scan(**args)
+
+
+@pytest.mark.parametrize("m", range(-3, 4))
+def test_a_sample_exactly_on_a_bin_border_stays_on_it(m):
+    # the wall x = 1 from y = -0.5 to 4.5 in samples 0.5 apart, scaled by 2**m (exact in
+    # floating point): the 4th sample, at i / k = 3 / 10, is (1, 1), exactly on the border
+    # of bins 0 and 1 at 45 degrees, which a half rounds to bin 0; bin 1's nearest is (1, 1.5)
+    s = 2.0**m
+    wall = [[(s, -0.5 * s), (s, 4.5 * s), (2 * s, 4.5 * s), (2 * s, -0.5 * s)]]
+    ranges = bug.sampled_scan(wall, (0.0, 0.0), spacing=0.5 * s, n_bins=4)
+    assert ranges[0] == s
+    assert ranges[1] == math.hypot(s, 1.5 * s)
+
+
+def test_more_edges_than_samples_allowed_are_refused_naming_the_obstacles(monkeypatch):
+    # each edge keeps one sample whatever the spacing, so no spacing can help
+    from lib.bug import sensor
+
+    monkeypatch.setattr(sensor, "MAX_SAMPLES", 3)
+    with pytest.raises(ValueError, match=r"^obstacles\b"):
+        bug.sampled_scan(SQUARE, (1.0, 1.0), spacing=1e6)

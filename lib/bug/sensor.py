@@ -20,9 +20,10 @@ CHUNK = 1 << 20
 """Largest number of ray-edge pairs one vectorised pass of ``cast_rays`` holds in memory;
 more rays, positions or edges are cast in chunks of this size (bounded memory)."""
 
-MAX_SAMPLES = MAX_VALUES // 8
-"""Most wall samples ``sampled_scan`` takes (2.5 million): each holds about eight numbers of
-working memory, so its largest working set stays within lib's budget ``MAX_VALUES``."""
+MAX_SAMPLES = MAX_VALUES // 10
+"""Most wall samples ``sampled_scan`` takes (2 million): each holds nine numbers of working
+memory at the peak (measured with tracemalloc), so its largest working set stays within
+lib's budget ``MAX_VALUES``."""
 
 
 def polygon_edges(obstacles):
@@ -197,8 +198,9 @@ def sampled_scan(obstacles, x, spacing=0.1, n_bins=360, sensor_range=np.inf):
     Unlike ``scan``, a sample counts whether or not a nearer wall stands between it and ``x``:
     where the near wall has no sample in a bin the sensor reports a point on a wall behind
     it, and a bin that holds no sample reports ``inf`` though a wall crosses it. A reading is
-    the distance to a point on a wall, so it is never nearer than ``scan``'s first hit along
-    that point's own direction.
+    the distance to a point on a wall, so for ``x`` off the walls it is never nearer than
+    ``scan``'s first hit along that point's own direction (with ``x`` on a wall, ``scan``
+    passes the edges that run along its ray, and a sample on such an edge is nearer).
 
     Parameters
     ----------
@@ -217,7 +219,8 @@ def sampled_scan(obstacles, x, spacing=0.1, n_bins=360, sensor_range=np.inf):
     ------
     ValueError, TypeError
         For a bad argument (a wrong type gives ``TypeError``), named; ``ValueError`` naming
-        ``spacing`` when it would take more than ``MAX_SAMPLES`` samples.
+        ``spacing`` when it would take more than ``MAX_SAMPLES`` samples (naming
+        ``obstacles`` when their edges alone are more).
 
     Bin 0 sees the far corners (3, +-1) of a wall through its near face, where ``scan``'s
     ray 0 stops at 2:
@@ -247,6 +250,11 @@ def _wall_samples(edges, spacing):
     e = edges[:, 1] - a
     with np.errstate(over="ignore"):  # a tiny spacing asks for inf samples, refused below
         per_edge = np.maximum(np.floor(np.hypot(e[:, 0], e[:, 1]) / spacing), 1.0)
+    if len(edges) > MAX_SAMPLES:  # one sample per edge at the least, whatever the spacing
+        raise ValueError(
+            f"obstacles: {len(edges)} edges, each with one wall sample at the least, more "
+            f"than the limit of {MAX_SAMPLES} samples"
+        )
     if not per_edge.sum() <= MAX_SAMPLES:
         raise ValueError(
             f"spacing {spacing:g} asks for {per_edge.sum():.3g} wall samples, more than the "
@@ -255,7 +263,7 @@ def _wall_samples(edges, spacing):
     k = per_edge.astype(int)
     edge = np.repeat(np.arange(len(k)), k)
     i = np.arange(k.sum()) - np.repeat(np.cumsum(k) - k, k)  # the sample's place on its edge
-    t = i * (1.0 / k)[edge]  # as numpy.linspace(0, 1, k, endpoint=False) makes them
+    t = i / k[edge]  # exactly i / k: a sample on a bin's border stays on it
     return a[edge] + t[:, None] * e[edge]
 
 
