@@ -5,17 +5,18 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
 
 - ``labels(page, size)``, at 1280 and at 390 px: every control's visible label (its
   ``<label>``; a button's own text, or its icon) is really seen once scrolled into view: its
-  text is drawn (non-zero boxes, at least 12 px high), at least 90 % of it inside the window
-  and inside every box that clips it (overflow, ``clip``, no ``clip-path``), not under another
-  element, ``visibility: visible``, and each of its texts (a label may hold markup) at least
-  12 px as drawn (a scaled or zoomed ancestor shrinks it), in the colour of the element that
-  holds it, with the opacity of that and its ancestors, against the background behind it at
-  least 4.5:1 (3:1 for large text and for an icon); a label without text fails. Then by
-  pixels (``drawn``): the label shown against its text made transparent (an icon: hidden)
-  must differ by that contrast on a share of its box, and the control shown against it
-  hidden on some pixels (an opacity of 0, a sheet over it that lets taps through, a filter or
-  a mask fail). Every control's accessible name, as Chromium computes it (its accessibility
-  tree, read over CDP), is not empty and holds the visible label's text.
+  text is drawn (non-zero boxes; an icon's at least 12 px each way), at least 90 % of it
+  inside the window and inside every box that clips it (overflow, ``clip``, no
+  ``clip-path``), not under another element, ``visibility: visible``, and each of its texts
+  (a label may hold markup) at least 12 px as drawn (a scaled or zoomed ancestor shrinks
+  it), in the colour of the element that holds it, with the opacity of that and its
+  ancestors, against the background behind it at least 4.5:1 (3:1 for large text and for an
+  icon); a label without text fails. Then by pixels (``drawn``): the label shown against its
+  text made transparent (an icon: hidden) must differ by that contrast on a share of its
+  box, and the control shown against it hidden on some pixels (an opacity of 0, a sheet over
+  it that lets taps through, a filter or a mask fail). Every control's accessible name, as
+  Chromium computes it (its accessibility tree, read over CDP), is not empty and holds the
+  visible label's text.
 - ``tab_walk(page)``, at 1280 px: from the top of the page, Tab (at most once per tabbable
   element of the page, and some) reaches every control, in document order; the focused
   control shows an indicator (an outline or a box shadow it does not have unfocused), seen
@@ -174,8 +175,11 @@ function seen(label, icon, c, note = {}) {  // why a label (text, or an icon) is
     rects.push(...[...range.getClientRects()].filter(r => r.width > 0 && r.height > 0));
   }
   if (!rects.length) return 'no text or icon is drawn (no box)';
+  // an icon by its box; a text by the size its type is drawn at (below): its box is the
+  // font's ascent and descent, 1.0 to 1.19 times its type among the fonts at hand, so a box
+  // rule would judge the font rather than the type
   const tall = Math.max(...rects.map(r => r.height));
-  if (tall < 12 || (icon && Math.min(...rects.map(r => r.width)) < 12))
+  if (icon && (tall < 12 || Math.min(...rects.map(r => r.width)) < 12))
     return `drawn only ${tall.toFixed(1)} px high`;
   const view = {left: 0, top: 0, right: Math.min(innerWidth, document.documentElement.clientWidth),
                 bottom: innerHeight};
@@ -1009,13 +1013,10 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         LABEL_AT,
         "type of 11 px, under 12 px",
     ),
-    # every label drawn at 0.74 of its 16 px type: 11.8 px, in a box still 12 px high or more
-    # (a text's box is 1.06 to 1.19 times its type in the fonts a Chromium falls back on, as
-    # measured on two machines, so at 0.7 the box check answered first on one of them)
-    "label-scaled-panel": (
-        "<style>.book-panel .panel-controls{transform:scale(.74);transform-origin:0 0}</style>",
+    "label-scaled-panel": (  # every label drawn at 0.7 of its 16 px type: 11.2 px
+        "<style>.book-panel .panel-controls{transform:scale(.7);transform-origin:0 0}</style>",
         LABEL_AT,
-        "type of 11.8 px, under 12 px",
+        "type of 11.2 px, under 12 px",
     ),
     "label-zoomed-panel": (
         "<style>.book-panel .panel-controls{zoom:.7}</style>",
@@ -1071,8 +1072,13 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         LABEL_AT,
         "its icon is not seen",
     ),
-    "label-shrunk": (
+    "label-shrunk": (  # its 16 px type drawn at 8 px
         "<style>.book-panel label[for$='-x']{display:inline-block;transform:scale(.5)}</style>",
+        LABEL_AT,
+        "type of 8 px, under 12 px",
+    ),
+    "icon-shrunk": (  # the icon drawn under 12 px
+        "<style>.book-player button[data-act=next] svg{transform:scale(.4)}</style>",
         LABEL_AT,
         "drawn only",
     ),
