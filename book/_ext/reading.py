@@ -8,11 +8,19 @@ announced as an empty list (axe: aria-required-children, critical). Each entry b
 nor sphinxcontrib-bibtex offers a setting for that role, so the page's body is corrected as it
 is written (html-page-context), and only that attribute.
 
+The exercises' and solutions' content: sphinx-exercise gives every exercise's content the id
+``exercise-content`` and every solution's ``solution-content``, so a chapter with four of each
+repeats both ids four times (an id names one element; a fragment link or a label pointing at
+it reaches only the first). Each such section takes the id of its exercise or solution with
+``-content`` added, once the doctree is resolved.
+
 The theme's search and colour-mode buttons are corrected by template overrides in
 book/_templates, and the layout on a narrow screen by book/_static/reading.css.
 """
 
 import re
+
+from docutils import nodes
 
 BIBLIOENTRY = re.compile(r'(<div\b[^>]*\bclass="citation"[^>]*?)\srole="doc-biblioentry"')
 
@@ -22,6 +30,33 @@ def listitem_citations(body):
     return BIBLIOENTRY.sub(r'\1 role="listitem"', body)
 
 
+SHARED_IDS = ("exercise-content", "solution-content")
+
+
+def unique_content_ids(doctree):
+    """Give each section that holds one of ``SHARED_IDS`` the id of the nearest enclosing node
+    that has one, with ``-content`` added (else ``<id>-<n>``, n counting from 1), in place;
+    returns how many ids were changed."""
+    changed, count = 0, {}
+    for section in doctree.findall(nodes.section):
+        for shared in [i for i in section["ids"] if i in SHARED_IDS]:
+            owner = section.parent
+            while owner is not None and not owner.get("ids"):
+                owner = owner.parent
+            if owner is not None and not isinstance(owner, nodes.document):
+                new = f"{owner['ids'][0]}-content"
+            else:
+                count[shared] = count.get(shared, 0) + 1
+                new = f"{shared}-{count[shared]}"
+            section["ids"] = [new if i == shared else i for i in section["ids"]]
+            changed += 1
+    return changed
+
+
+def _resolved(app, doctree, docname):
+    unique_content_ids(doctree)
+
+
 def _fix_page(app, pagename, templatename, context, doctree):
     body = context.get("body")
     if body and "doc-biblioentry" in body:
@@ -29,5 +64,6 @@ def _fix_page(app, pagename, templatename, context, doctree):
 
 
 def setup(app):
+    app.connect("doctree-resolved", _resolved)
     app.connect("html-page-context", _fix_page)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
