@@ -262,6 +262,20 @@ def run_axe(page, axe):
     return violations
 
 
+# Every id on the page names one element. (axe 4.14 leaves this to HTML validators: its rule
+# duplicate-id is retired, and duplicate-id-aria only ever answers "incomplete".)
+DUPLICATE_IDS = """() => {
+  const seen = {};
+  for (const e of document.querySelectorAll('[id]')) seen[e.id] = (seen[e.id] || 0) + 1;
+  return Object.entries(seen).filter(([, n]) => n > 1);
+}"""
+
+
+def duplicate_ids(page, size):
+    """A problem for each id that more than one element of the page carries."""
+    return [f"id {name!r} on {n} elements at {size}" for name, n in page.evaluate(DUPLICATE_IDS)]
+
+
 def axe_problems(violations, size):
     return [
         f"axe {v['impact']} {v['id']} at {size} ({v['help']}): {len(v['targets'])} nodes,"
@@ -671,6 +685,7 @@ def check(browser, path, build, shots, axe):
     widgets = settle(page, errors)
     inputs, input_problems = browser_input.check(page)  # labels, Tab and keys, on a fresh page
     violations = run_axe(page, axe)
+    id_problems = duplicate_ids(page, "1280x900")
     broken_images = page.evaluate(IMAGES)
     animations = check_animations(page)
     name = str(path.relative_to(build)).replace("/", "_").removesuffix(".html")
@@ -688,7 +703,7 @@ def check(browser, path, build, shots, axe):
     overflow = overflowing(page)
     context.close()
 
-    problems = network_problems(net)
+    problems = network_problems(net) + id_problems
     if errors:
         problems.append(f"JavaScript errors: {errors[:3]}")
     if broken_images:
@@ -1193,6 +1208,11 @@ pc.createOffer().then(o => pc.setLocalDescription(o));
 </script>"""
 SELF_TESTS = {  # page: (body, what must be reported at 1280 px, and at 390 px)
     # a list of strings: each must be reported
+    "duplicate-id": (
+        '<p id="part">One.</p><p id="part">Two.</p>',
+        "id 'part' on 2 elements at 1280x900",
+        "id 'part' on 2 elements at 390x844",
+    ),
     "unlabelled-slider": (
         '<input type="range" min="0" max="10" value="3">',
         "axe critical label",
@@ -1290,7 +1310,7 @@ def reading_problems(browser, path, axe, phone, linger=False):
     page = context.new_page()
     page.goto(path.as_uri(), wait_until="load")
     size = "390x844" if phone else "1280x900"
-    problems = axe_problems(run_axe(page, axe), size)
+    problems = axe_problems(run_axe(page, axe), size) + duplicate_ids(page, size)
     problems += axe_with_solutions_open(page, axe, size)[1]
     problems += overflow_problems(overflowing(page, phone), size, sideways=phone)
     if linger:
