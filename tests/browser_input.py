@@ -267,16 +267,25 @@ function drawnSize(t, style) {  // the size text t is drawn at: its type's, time
   range.selectNodeContents(t);
   const rects = [...range.getClientRects()].filter(r => r.height > 0);
   if (!rects.length) return 0;
+  // the probe hangs from <html>, so it is drawn at whatever scale <html> itself has (a
+  // transform, a scale or a zoom on it): a ruler 100 px high beside it measures that scale,
+  // and the probe's height is divided by it; font-size-adjust none keeps an adjusted type
+  // (on <html> or on the label) from counting as unscaled
   const probe = document.createElement('span');
   probe.style.cssText = 'position:absolute;left:0;top:0;visibility:hidden;white-space:pre;'
-    + 'line-height:normal;transform:none;zoom:1';
+    + 'line-height:normal;transform:none;zoom:1;font-size-adjust:none';
   for (const k of ['fontFamily', 'fontSize', 'fontStyle', 'fontWeight', 'fontStretch',
                    'fontVariant', 'letterSpacing']) probe.style[k] = style[k];
   probe.textContent = t.textContent.trim();
-  document.documentElement.appendChild(probe);
+  const ruler = document.createElement('div');
+  ruler.style.cssText = 'position:absolute;left:0;top:0;visibility:hidden;width:1px;'
+    + 'height:100px;padding:0;border:0;margin:0;transform:none;zoom:1';
+  document.documentElement.append(probe, ruler);
   range.selectNodeContents(probe);
-  const own = Math.max(...[...range.getClientRects()].map(r => r.height), 0);
+  const rootScale = ruler.getBoundingClientRect().height / 100;
+  const own = Math.max(...[...range.getClientRects()].map(r => r.height), 0) / (rootScale || 1);
   probe.remove();
+  ruler.remove();
   const size = parseFloat(style.fontSize);
   return own > 0 ? size * Math.max(...rects.map(r => r.height)) / own : size;
 }
@@ -1012,6 +1021,16 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
         "<style>.book-player label[for$='-speed']{font-size:11px}</style>",
         LABEL_AT,
         "type of 11 px, under 12 px",
+    ),
+    "label-zoomed-root": (  # the whole page zoomed to 0.6: the 16 px labels at 9.6 px
+        "<style>html{zoom:.6}</style>",
+        LABEL_AT,
+        "type of 9.6 px, under 12 px",
+    ),
+    "label-adjusted-root": (  # a font-size-adjust on <html> shrinks every text
+        "<style>html{font-size-adjust:.2}</style>",
+        LABEL_AT,
+        "under 12 px",
     ),
     "label-scaled-panel": (  # every label drawn at 0.7 of its 16 px type: 11.2 px
         "<style>.book-panel .panel-controls{transform:scale(.7);transform-origin:0 0}</style>",
