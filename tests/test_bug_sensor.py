@@ -425,6 +425,7 @@ def test_more_edges_than_samples_allowed_are_refused_naming_the_obstacles(monkey
     # each edge keeps one sample whatever the spacing, so no spacing can help
     from lib.bug import sensor
 
-    monkeypatch.setattr(sensor, "MAX_SAMPLES", 3)
+    # the square's 4 edges cost 4 * (10 + 10) = 80 numbers at the least
+    monkeypatch.setattr(sensor, "MAX_VALUES", 79)
     with pytest.raises(ValueError, match=r"^obstacles\b"):
         bug.sampled_scan(SQUARE, (1.0, 1.0), spacing=1e6)

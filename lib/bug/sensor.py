@@ -20,10 +20,12 @@ CHUNK = 1 << 20
 """Largest number of ray-edge pairs one vectorised pass of ``cast_rays`` holds in memory;
 more rays, positions or edges are cast in chunks of this size (bounded memory)."""
 
-MAX_SAMPLES = MAX_VALUES // 10
-"""Most wall samples ``sampled_scan`` takes (2 million): each holds nine numbers of working
-memory at the peak (measured with tracemalloc), so its largest working set stays within
-lib's budget ``MAX_VALUES``."""
+SAMPLE_COST, EDGE_COST = 10, 10
+"""Numbers of working memory ``sampled_scan`` holds at its peak per wall sample and per edge
+(measured with tracemalloc: 9.0 and 10.0, so one more per sample is a margin): it refuses a
+call whose ``SAMPLE_COST * samples + EDGE_COST * edges`` exceeds lib's budget
+``MAX_VALUES``, before making the samples (and, for too many edges, before making the
+edges)."""
 
 
 def polygon_edges(obstacles):
@@ -198,9 +200,10 @@ def sampled_scan(obstacles, x, spacing=0.1, n_bins=360, sensor_range=np.inf):
     Unlike ``scan``, a sample counts whether or not a nearer wall stands between it and ``x``:
     where the near wall has no sample in a bin the sensor reports a point on a wall behind
     it, and a bin that holds no sample reports ``inf`` though a wall crosses it. A reading is
-    the distance to a point on a wall, so for ``x`` off the walls it is never nearer than
-    ``scan``'s first hit along that point's own direction (with ``x`` on a wall, ``scan``
-    passes the edges that run along its ray, and a sample on such an edge is nearer).
+    the distance to a point on a wall, so for ``x`` off the walls it is never nearer than the
+    first hit along that point's own direction. (``scan`` can disagree: with ``x`` on a wall
+    it passes the edges that run along its ray, and a ray cast in the rounded direction of a
+    vertex can pass beside the vertex and see nothing.)
 
     Parameters
     ----------
@@ -219,8 +222,8 @@ def sampled_scan(obstacles, x, spacing=0.1, n_bins=360, sensor_range=np.inf):
     ------
     ValueError, TypeError
         For a bad argument (a wrong type gives ``TypeError``), named; ``ValueError`` naming
-        ``spacing`` when it would take more than ``MAX_SAMPLES`` samples (naming
-        ``obstacles`` when their edges alone are more).
+        ``spacing`` when its samples would not fit lib's memory budget (see ``SAMPLE_COST``),
+        naming ``obstacles`` when their edges alone would not.
 
     Bin 0 sees the far corners (3, +-1) of a wall through its near face, where ``scan``'s
     ray 0 stops at 2:
@@ -234,6 +237,12 @@ def sampled_scan(obstacles, x, spacing=0.1, n_bins=360, sensor_range=np.inf):
     spacing = positive(spacing, "spacing")
     n_bins = count(n_bins, "n_bins", minimum=1, maximum=100_000)
     sensor_range = check_range(sensor_range)
+    n_edges = sum(len(v) for v in obstacles)
+    if (SAMPLE_COST + EDGE_COST) * n_edges > MAX_VALUES:  # one sample per edge at the least
+        raise ValueError(
+            f"obstacles: {n_edges} edges, each with one wall sample at the least, more than "
+            f"lib's memory budget of {MAX_VALUES} numbers holds"
+        )
     d = _wall_samples(_polygon_edges(obstacles), spacing) - x
     dist = np.hypot(d[:, 0], d[:, 1])
     turns = np.arctan2(d[:, 1], d[:, 0]) / (2 * np.pi)  # the direction in turns, [-1/2, 1/2]
@@ -250,15 +259,10 @@ def _wall_samples(edges, spacing):
     e = edges[:, 1] - a
     with np.errstate(over="ignore"):  # a tiny spacing asks for inf samples, refused below
         per_edge = np.maximum(np.floor(np.hypot(e[:, 0], e[:, 1]) / spacing), 1.0)
-    if len(edges) > MAX_SAMPLES:  # one sample per edge at the least, whatever the spacing
+    if not SAMPLE_COST * per_edge.sum() + EDGE_COST * len(edges) <= MAX_VALUES:
         raise ValueError(
-            f"obstacles: {len(edges)} edges, each with one wall sample at the least, more "
-            f"than the limit of {MAX_SAMPLES} samples"
-        )
-    if not per_edge.sum() <= MAX_SAMPLES:
-        raise ValueError(
-            f"spacing {spacing:g} asks for {per_edge.sum():.3g} wall samples, more than the "
-            f"limit of {MAX_SAMPLES} (a larger spacing)"
+            f"spacing {spacing:g} asks for {per_edge.sum():.3g} wall samples, more than "
+            f"lib's memory budget of {MAX_VALUES} numbers holds (a larger spacing)"
         )
     k = per_edge.astype(int)
     edge = np.repeat(np.arange(len(k)), k)
