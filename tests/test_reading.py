@@ -36,17 +36,22 @@ def test_a_page_without_citations_is_left_as_it_is():
 
 
 def _book_like(n_exercises, n_solutions, orphans=0):
-    """A doctree as sphinx-exercise leaves it: each exercise and solution a node with an id
-    of its own holding a section whose id is shared; ``orphans`` such sections outside any."""
+    """A doctree as sphinx-exercise leaves it: each exercise and solution a node of its own
+    with an id, holding a section whose id is shared; ``orphans`` sections of the reader's
+    own with that id, outside any exercise."""
     from docutils import nodes
     from docutils.frontend import get_default_settings
     from docutils.parsers.rst import Parser
     from docutils.utils import new_document
+    from sphinx_exercise.nodes import exercise_node, solution_node
 
     doc = new_document("<test>", get_default_settings(Parser))
-    for kind, n in (("exercise", n_exercises), ("solution", n_solutions)):
+    for kind, node, n in (
+        ("exercise", exercise_node, n_exercises),
+        ("solution", solution_node, n_solutions),
+    ):
         for k in range(n):
-            owner = nodes.container(ids=[f"chapter-{kind}-{k}"])
+            owner = node(ids=[f"chapter-{kind}-{k}"])
             owner += nodes.section(ids=[f"{kind}-content"])
             doc += owner
     for _ in range(orphans):
@@ -60,22 +65,12 @@ def _ids(doc):
     return [i for node in doc.findall(nodes.Element) for i in node.get("ids", [])]
 
 
-@pytest.mark.parametrize(
-    ("n_exercises", "n_solutions", "orphans"),
-    [
-        (0, 0, 0),
-        (1, 1, 0),
-        (4, 4, 0),
-        (7, 3, 0),
-        (4, 4, 2),
-        (0, 0, 3),
-    ],
-)
-def test_every_shared_content_id_becomes_one_of_its_own(n_exercises, n_solutions, orphans):
-    doc = _book_like(n_exercises, n_solutions, orphans)
+@pytest.mark.parametrize(("n_exercises", "n_solutions"), [(0, 0), (1, 1), (4, 4), (7, 3), (0, 5)])
+def test_every_shared_content_id_becomes_one_of_its_own(n_exercises, n_solutions):
+    doc = _book_like(n_exercises, n_solutions)
     changed = reading.unique_content_ids(doc)
     ids = _ids(doc)
-    assert changed == n_exercises + n_solutions + orphans
+    assert changed == n_exercises + n_solutions
     assert len(ids) == len(set(ids))
     assert not set(ids) & set(reading.SHARED_IDS)
 
@@ -89,14 +84,28 @@ def test_a_content_section_is_named_after_its_exercise_or_solution():
             assert f"chapter-{kind}-{k}-content" in ids
 
 
-def test_other_ids_are_left_as_they_are():
+@pytest.mark.parametrize("taken", [1, 2, 3])
+def test_a_new_id_never_takes_one_the_page_has(taken):
+    # targets of the reader's own already named chapter-exercise-0-content, -2, ...
     from docutils import nodes
 
     doc = _book_like(1, 1)
-    doc += nodes.section(ids=["results", "solution-contents"])
-    before = [i for i in _ids(doc) if i not in reading.SHARED_IDS]
-    reading.unique_content_ids(doc)
-    assert [i for i in _ids(doc) if not i.endswith("-content")] == [
-        i for i in before if not i.endswith("-content")
+    names = ["chapter-exercise-0-content"] + [
+        f"chapter-exercise-0-content-{n}" for n in range(2, taken + 1)
     ]
-    assert ["results", "solution-contents"] in [s["ids"] for s in doc.findall(nodes.section)]
+    for name in names:
+        doc += nodes.target(ids=[name])
+    reading.unique_content_ids(doc)
+    ids = _ids(doc)
+    assert len(ids) == len(set(ids))
+    assert f"chapter-exercise-0-content-{taken + 1}" in ids
+
+
+@pytest.mark.parametrize("orphans", [1, 2])
+def test_a_section_of_the_readers_own_keeps_its_id(orphans):
+    from docutils import nodes
+
+    doc = _book_like(1, 1, orphans)
+    assert reading.unique_content_ids(doc) == 2
+    own = [s["ids"] for s in doc.findall(nodes.section) if s.parent is doc]
+    assert own == [["solution-content"]] * orphans

@@ -12,7 +12,8 @@ The exercises' and solutions' content: sphinx-exercise gives every exercise's co
 ``exercise-content`` and every solution's ``solution-content``, so a chapter with four of each
 repeats both ids four times (an id names one element; a fragment link or a label pointing at
 it reaches only the first). Each such section takes the id of its exercise or solution with
-``-content`` added, once the doctree is resolved.
+``-content`` added (and a number after it where the page already has that id), once the
+doctree is resolved.
 
 The theme's search and colour-mode buttons are corrected by template overrides in
 book/_templates, and the layout on a narrow screen by book/_static/reading.css.
@@ -34,20 +35,24 @@ SHARED_IDS = ("exercise-content", "solution-content")
 
 
 def unique_content_ids(doctree):
-    """Give each section that holds one of ``SHARED_IDS`` the id of the nearest enclosing node
-    that has one, with ``-content`` added (else ``<id>-<n>``, n counting from 1), in place;
-    returns how many ids were changed."""
-    changed, count = 0, {}
+    """Give each content section that sphinx-exercise made (a section holding one of
+    ``SHARED_IDS``, directly inside a node of sphinx_exercise) the id of that node with
+    ``-content`` added, or with ``-content-2``, ``-3``... where the page already has that id;
+    a section of the reader's own with such an id is left as it is. In place; returns how
+    many ids were changed."""
+    taken = {i for node in doctree.findall(nodes.Element) for i in node.get("ids", [])}
+    changed = 0
     for section in doctree.findall(nodes.section):
+        owner = section.parent
+        if owner is None or not type(owner).__module__.startswith("sphinx_exercise"):
+            continue
         for shared in [i for i in section["ids"] if i in SHARED_IDS]:
-            owner = section.parent
-            while owner is not None and not owner.get("ids"):
-                owner = owner.parent
-            if owner is not None and not isinstance(owner, nodes.document):
-                new = f"{owner['ids'][0]}-content"
-            else:
-                count[shared] = count.get(shared, 0) + 1
-                new = f"{shared}-{count[shared]}"
+            base = f"{owner['ids'][0]}-content" if owner.get("ids") else shared
+            new, n = base, 1
+            while new in taken:
+                n += 1
+                new = f"{base}-{n}"
+            taken.add(new)
             section["ids"] = [new if i == shared else i for i in section["ids"]]
             changed += 1
     return changed
