@@ -151,13 +151,20 @@ def test_the_cases_of_each_kind_reach_every_boundary(kind):
     assert boundaries(kind) == BOUNDARIES
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_every_finite_reading_is_the_distance_of_a_wall_sample_in_its_bin(kind):
-    faults = []
+def readings(kind):
+    """For each seed: the case, its readings, and the wall samples with their edges'
+    directions, all of one generated case of ``kind``."""
     for seed in SEEDS:
         obstacles, x, spacing, n_bins, sensor_range = case(kind, seed)
         ranges = bug.sampled_scan(obstacles, x, spacing, n_bins, sensor_range)
-        samples, _ = wall_samples(obstacles, spacing)
+        samples, along = wall_samples(obstacles, spacing)
+        yield seed, (obstacles, x, spacing, n_bins, sensor_range), ranges, samples, along
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_every_finite_reading_is_the_distance_of_a_wall_sample_in_its_bin(kind):
+    faults = []
+    for seed, (_, x, _, n_bins, _), ranges, samples, _ in readings(kind):
         (i, j), _ = bin_pairs(samples, x, n_bins)
         dist = np.hypot(*(samples - x).T)
         found = np.zeros(n_bins, bool)
@@ -172,10 +179,7 @@ def test_each_bin_reads_its_nearest_sample_within_range(kind):
     # every sample surely in bin j and surely within range is at least as far as the reading
     # (an empty bin reads inf, so this also says that a bin with such a sample is finite)
     faults = []
-    for seed in SEEDS:
-        obstacles, x, spacing, n_bins, sensor_range = case(kind, seed)
-        ranges = bug.sampled_scan(obstacles, x, spacing, n_bins, sensor_range)
-        samples, _ = wall_samples(obstacles, spacing)
+    for seed, (_, x, _, n_bins, sensor_range), ranges, samples, _ in readings(kind):
         _, (i, j) = bin_pairs(samples, x, n_bins)
         dist = np.hypot(*(samples - x).T)
         inside = dist[i] <= sensor_range - TOL
@@ -196,10 +200,7 @@ def test_no_reading_is_nearer_than_the_first_hit_along_its_samples_direction(kin
     # 360 cases is 1 % of it; its median is 2e-13).
     faults = []
     eps = np.finfo(float).eps
-    for seed in SEEDS:
-        obstacles, x, spacing, n_bins, sensor_range = case(kind, seed)
-        ranges = bug.sampled_scan(obstacles, x, spacing, n_bins, sensor_range)
-        samples, along = wall_samples(obstacles, spacing)
+    for seed, (obstacles, x, _, n_bins, _), ranges, samples, along in readings(kind):
         (i, j), _ = bin_pairs(samples, x, n_bins)
         d = samples - x
         dist = np.hypot(*d.T)
@@ -226,9 +227,7 @@ def test_no_reading_is_nearer_than_the_first_hit_along_its_samples_direction(kin
 @pytest.mark.parametrize("kind", KINDS)
 def test_no_finite_reading_is_beyond_the_sensor_range(kind):
     beyond = []
-    for seed in SEEDS:
-        obstacles, x, spacing, n_bins, sensor_range = case(kind, seed)
-        ranges = bug.sampled_scan(obstacles, x, spacing, n_bins, sensor_range)
+    for seed, (*_, sensor_range), ranges, _, _ in readings(kind):
         if np.any(ranges[np.isfinite(ranges)] > sensor_range):
             beyond.append(seed)
     assert not beyond, beyond
