@@ -82,6 +82,14 @@ sphinx:
     nb_render_markdown_format: myst
     html_context:
       default_mode: light  # an empty mode makes the theme log an error on a first visit
+    # Formulas stay out of the Tab order (MathJax 3 puts every one in it by default: 268 stops
+    # before chapter 1's first slider); the math menu still opens on a right click or a long
+    # press, and the accessibility explorer is off (README says so)
+    mathjax3_config:
+      options:
+        menuOptions:
+          settings:
+            inTabOrder: false
     numfig: true
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year
