@@ -49,6 +49,7 @@ sphinx:
     print_edition: _ext
     zmq_wakeup: _ext  # the stall's fix: a send on a kernel's socket wakes a wait on it
     reading: _ext
+    lib_reference: _ext  # autodoc and numpydoc, and lib's constants in the reference
   extra_extensions:
     - sphinx-mathjax-offline
   config:
@@ -73,6 +74,7 @@ sphinx:
       - print_edition
       - zmq_wakeup
       - reading
+      - lib_reference
     # readable by assistive technology and on a phone: the theme's search and colour-mode
     # buttons named as they read (_templates), blocks that fit the column (_static/reading.css),
     # the citation list's entries list items (_ext/reading.py)
@@ -90,6 +92,16 @@ sphinx:
         menuOptions:
           settings:
             inTabOrder: false
+    # the lib reference (appendix/lib_reference.md): every public name of each module, in
+    # the order of its source; the types are the numpydoc sections', not the signatures'
+    # annotations (which would be links to numpy's and Python's pages, off the book)
+    autodoc_default_options:
+      members: true
+      undoc-members: true
+      member-order: bysource
+    autodoc_typehints: none
+    numpydoc_show_class_members: false  # autodoc lists a class's members itself
+    numpydoc_class_members_toctree: false
     numfig: true
     numfig_secnum_depth: 1
     bibtex_reference_style: author_year

@@ -20,3 +20,4 @@ parts:
       - file: appendix/exercises
       - file: appendix/errata
       - file: appendix/references
+      - file: appendix/lib_reference

@@ -5,8 +5,8 @@ Each leg is an actuated revolute joint at PB_i (angle theta_i from the x axis), 
 of length S_i to the passive elbow M_i, and a distal link of length L to the platform joint
 PP_i. Lengths in millimetres, angles in radians (Table 2.1).
 
-A leg reaches a platform joint at distance e_i = |PP_i - PB_i| from its base joint when
-|S_i - L| <= e_i <= S_i + L; it then has two elbow branches, theta_i = c_i + d_i (branch 0,
+A leg reaches a platform joint at distance ``e_i = |PP_i - PB_i|`` from its base joint when
+``|S_i - L| <= e_i <= S_i + L``; it then has two elbow branches, theta_i = c_i + d_i (branch 0,
 "+") and theta_i = c_i - d_i (branch 1, "-"), where c_i is the direction of PP_i - PB_i and
 d_i the base angle of the triangle PB_i M_i PP_i. The choice of branch per leg is the robot's
 working mode: eight of them, written as strings such as ``"+-+"`` (legs A, B, C).
@@ -243,7 +243,7 @@ class Planar3RRR:
 
     # ---------------------------------------------------------------- inverse kinematics
     def legs_reach(self, pose):
-        """Whether each leg reaches each pose: |S_i - L| <= |PP_i PB_i| <= S_i + L.
+        """Whether each leg reaches each pose: ``|S_i - L| <= |PP_i PB_i| <= S_i + L``.
 
         Parameters
         ----------
@@ -266,7 +266,7 @@ class Planar3RRR:
     def reachable(self, pose):
         """Whether every leg reaches each pose (section 2.2).
 
-        The report's workspace condition: |S_i - L| <= |PP_i PB_i| <= S_i + L for each leg.
+        The report's workspace condition: ``|S_i - L| <= |PP_i PB_i| <= S_i + L`` for each leg.
 
         Parameters
         ----------
@@ -505,7 +505,7 @@ class Planar3RRR:
     def jacobians(self, pose, theta):
         """Matrices A, B of the velocity relation A (x', y', alpha') = B theta'.
 
-        Differentiating the closure |PP_i(x, y, alpha) - M_i(theta_i)|^2 = L^2 of each leg,
+        Differentiating the closure ``|PP_i(x, y, alpha) - M_i(theta_i)|^2 = L^2`` of each leg,
         with w_i = PP_i - M_i the distal link: row i of A is (w_ix, w_iy, -r w_i . u_i') with
         u_i' = (-sin phi_i, cos phi_i), and B = diag(S_i (cos theta_i w_iy - sin theta_i w_ix)).
         det B = 0 where a leg is stretched or folded (the workspace boundary); det A = 0 where
@@ -842,7 +842,7 @@ class Planar3RRR:
         return poses
 
     def loop_residuals(self, poses, theta):
-        """How far each leg's loop is from closing: | |PP_i - M_i| - L |.
+        """How far each leg's loop is from closing: ``| |PP_i - M_i| - L |``.
 
         Parameters
         ----------

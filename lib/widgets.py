@@ -711,7 +711,7 @@ MARGIN = 0.6
 def world_extent(scene, margin=MARGIN):
     """The static planner panel's extent for the world ``scene``: its start, goal and
     obstacles with ``margin`` about them, and the whole of the largest finite sensing circle
-    of :data:`lib.bug.SENSING_RANGES` about the start (with a tenth of the margin), so that
+    of :data:`lib.bug.registry.SENSING_RANGES` about the start (with a tenth of the margin), so that
     every state of the world is drawn whole and at one scale."""
     points = np.vstack([scene.start, scene.goal, *scene.obstacles])
     lo, hi = points.min(axis=0) - margin, points.max(axis=0) + margin

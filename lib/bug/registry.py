@@ -30,7 +30,7 @@ PLANNERS = {
     "Bug2": bug2,
     **{tb_name(r): partial(tangent_bug, sensor_range=r) for r in SENSING_RANGES},
 }
-"""The planner set of chapter 5: name -> planner(obstacles, start, goal, **options)."""
+"""The planner set of chapter 5: name -> ``planner(obstacles, start, goal, **options)``."""
 
 
 def run_planners(world, names=None, **options):

@@ -263,7 +263,7 @@ def animate_arm(
     The tool point leaves a trail when ``trail`` is set; ``spheres`` are drawn as obstacles and
     ``guide`` (k, 3), if given, as a dashed line (say, the planned path). Returns the
     :class:`~lib.plotting.player.Animation` (its frames drawn); show it with
-    :func:`animation_html`.
+    :func:`~lib.plotting.player.animation_html`.
     """
     q_path = np.asarray(q_path, dtype=float)
     fig = plt.figure(figsize=figsize, dpi=dpi)
