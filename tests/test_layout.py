@@ -1,161 +1,120 @@
-"""The rooms of lib: math apart from drawing, and each math module importing only the rooms
-README's table gives it."""
+"""The rooms of lib: math apart from drawing, and each module importing only the rooms below
+it (DESIGN.md's table).
+
+The rooms themselves are import-linter contracts in pyproject.toml, which lint-imports checks
+here (direct imports and those through another module); each contract is shown to catch a
+module that breaks it. What import-linter does not see stays here: what importing a module
+really loads, lib without its drawing extras, and names private to one module of the bug
+package."""
 
 import ast
+import pkgutil
+import re
+import shutil
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
 
 LIB = Path(__file__).resolve().parents[1] / "lib"
-MATH_MODULES = [
-    "lib._checks",
-    "lib.dh",
-    "lib.lynxmotion",
-    "lib.trajectory",
-    "lib.obstacles",
-    "lib.arm_paths",
-    "lib.parallel",
-    "lib.bug",
+PYPROJECT = LIB.parent / "pyproject.toml"
+LINT_IMPORTS = Path(sys.executable).with_name("lint-imports")
+
+
+def contracts():
+    """import-linter's contracts in pyproject.toml, by id."""
+    config = tomllib.loads(PYPROJECT.read_text())["tool"]["importlinter"]
+    return {c["id"]: c for c in config["contracts"]}
+
+
+# the math modules: the sources of the contract that keeps them off the drawing packages
+MATH_MODULES = contracts()["math-draws-nothing"]["source_modules"]
+
+
+def lint_imports(cwd, config=PYPROJECT):
+    """(return code, names of the broken contracts, output) of lint-imports run in ``cwd``,
+    where the ``lib`` it checks is found."""
+    run = subprocess.run(
+        [LINT_IMPORTS, "--config", str(config), "--no-cache"],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    broken = {
+        line.rsplit(" ", 1)[0] for line in run.stdout.splitlines() if line.endswith(" BROKEN")
+    }
+    return run.returncode, broken, run.stdout + run.stderr
+
+
+def test_the_import_contracts_are_kept():
+    returncode, broken, output = lint_imports(LIB.parent)
+    assert broken == set(), output
+    assert returncode == 0, output
+
+
+def layer_modules(contract):
+    """The modules a layers contract names, with its container in front."""
+    names = {n.strip() for layer in contract["layers"] for n in re.split(r"[|:]", layer)}
+    containers = contract.get("containers", [""])
+    return {f"{c}.{n}" if c else n for c in containers for n in names}
+
+
+def test_every_module_of_lib_is_in_a_layer():
+    # a module no layer names would be held to no room at all: lib's own modules in the rooms
+    # contract, and the modules of a package with a layers contract of its own in that one
+    layered = [c for c in contracts().values() if c["type"] == "layers"]
+    containers = {c["containers"][0]: layer_modules(c) for c in layered if "containers" in c}
+    rooms = layer_modules(contracts()["rooms"])
+    modules = [m.name for m in pkgutil.walk_packages([str(LIB)], "lib.")]
+    missing = []
+    for name in modules:
+        package = name.rsplit(".", 1)[0]
+        named = containers.get(package, rooms if package == "lib" else None)
+        if named is not None and name not in named:
+            missing.append(name)
+    assert missing == []
+    assert {"lib.bug", "lib.plotting"} <= set(containers)
+
+
+# a line that breaks one rule, added to one module of a copy of lib, and the contract that
+# must say so (others may break too: a forbidden import also reaches whoever imports it)
+BREAKS = [
+    ("dh.py", "import matplotlib", "math-draws-nothing"),
+    ("bug/sensor.py", "from lib import plotting", "math-draws-nothing"),
+    ("obstacles.py", "from lib import lynxmotion", "rooms"),
+    ("dh.py", "from lib import trajectory", "rooms"),
+    ("lynxmotion.py", "import scipy", "arm-numpy-only"),
+    ("parallel.py", "from lib import obstacles", "parallel-room"),
+    ("bug/result.py", "from lib import dh", "bug-room"),
+    ("bug/sensor.py", "from lib.bug import geometry", "bug-rooms"),
+    ("bug/tangent.py", "from lib.bug import shortest", "bug-rooms"),
+    ("plotting/bug.py", "from lib.plotting import arm", "plotting-rooms"),
+    ("plotting/player.py", "from lib import bug", "plotting-shared-parts"),
+    ("plotting/arm.py", "from lib import parallel", "plotting-arm-subject"),
+    ("plotting/parallel.py", "from lib import lynxmotion", "plotting-parallel-subject"),
+    ("plotting/bug.py", "from lib import arm_paths", "plotting-bug-subject"),
 ]
 
-# module -> the packages and lib rooms it may import (README's room table)
-ROOMS = {
-    "_checks": {"numpy", "numbers"},
-    "dh": {"numpy", "lib._checks"},
-    "lynxmotion": {"numpy", "dataclasses", "lib.dh", "lib._checks"},
-    "trajectory": {"numpy", "dataclasses", "lib._checks"},
-    "obstacles": {"numpy", "dataclasses", "lib._checks"},
-    "arm_paths": {
-        "numpy",
-        "dataclasses",
-        "lib.dh",
-        "lib.lynxmotion",
-        "lib.trajectory",
-        "lib.obstacles",
-        "lib._checks",
-    },
-    "parallel": {"numpy", "dataclasses", "itertools", "lib.dh", "lib._checks"},
-}
+
+@pytest.mark.parametrize(("path", "line", "contract"), BREAKS, ids=[b[2] for b in BREAKS])
+def test_a_contract_catches_a_module_that_breaks_it(tmp_path, path, line, contract):
+    shutil.copytree(LIB, tmp_path / "lib", ignore=shutil.ignore_patterns("__pycache__"))
+    module = tmp_path / "lib" / path
+    module.write_text(module.read_text() + f"\n{line}\n")
+    returncode, broken, output = lint_imports(tmp_path)
+    assert contracts()[contract]["name"] in broken, output
+    assert returncode != 0
 
 
-# the rooms of lib/bug (README's lib/bug row): each module and what it may import; a name
-# ending in ".*" allows every module of that package
-BUG_ROOMS = {
-    "bug/__init__": {"lib.bug.*"},
-    "bug/checks": {"numbers", "numpy", "shapely", "lib._checks"},
-    "bug/sensor": {"numpy", "lib._checks", "lib.obstacles", "lib.bug.checks"},
-    "bug/geometry": {
-        "dataclasses",
-        "numpy",
-        "shapely",
-        "lib._checks",
-        "lib.obstacles",
-        "lib.bug.checks",
-        "lib.bug.sensor",
-    },
-    "bug/result": {"dataclasses", "numpy", "lib._checks", "lib.bug.checks", "lib.bug.geometry"},
-    "bug/planners": {"numpy", "shapely", "lib.bug.checks", "lib.bug.geometry", "lib.bug.result"},
-    "bug/tangent": {
-        "math",
-        "numpy",
-        "lib.bug.checks",
-        "lib.bug.geometry",
-        "lib.bug.planners",
-        "lib.bug.result",
-        "lib.bug.sensor",
-    },
-    "bug/shortest": {
-        "dataclasses",
-        "numpy",
-        "scipy",
-        "lib._checks",
-        "lib.bug.checks",
-        "lib.bug.geometry",
-        "lib.bug.sensor",
-    },
-    "bug/registry": {
-        "collections",
-        "functools",
-        "numpy",
-        "lib.bug.checks",
-        "lib.bug.planners",
-        "lib.bug.tangent",
-        "lib.bug.worlds",
-    },
-    "bug/worlds": {"dataclasses", "numpy", "shapely", "lib._checks", "lib.bug.checks"},
-    "bug/experiments": {
-        "collections",
-        "concurrent",
-        "dataclasses",
-        "functools",
-        "inspect",
-        "numpy",
-        "os",
-        "lib._checks",
-        "lib.bug.*",
-    },
-}
-
-
-# the rooms of lib/plotting, drawing by subject: each module draws with matplotlib what one
-# math room computes, and the subjects share only the player
-PLOTTING_ROOMS = {
-    "plotting/__init__": {"lib.plotting.*"},
-    # PIL is matplotlib's own dependency; IPython shows the player in a notebook
-    "plotting/player": {
-        "base64",
-        "html",
-        "io",
-        "itertools",
-        "json",
-        "re",
-        "matplotlib",
-        "PIL",
-        "IPython",
-    },
-    "plotting/arm": {
-        "textwrap",
-        "numpy",
-        "matplotlib",
-        "mpl_toolkits",
-        "lib.lynxmotion",
-        "lib.plotting.player",
-        "lib.plotting.style",
-    },
-    "plotting/parallel": {"numpy", "matplotlib", "lib.parallel", "lib.plotting.player"},
-    "plotting/bug": {"numpy", "matplotlib", "lib.bug", "lib.plotting.player"},
-    "plotting/flowchart": {"textwrap", "numpy", "matplotlib", "lib.plotting.style"},
-    "plotting/style": {"contextlib", "functools", "matplotlib"},
-}
-
-
-def allowed(found, room):
-    wild = {r[:-1] for r in room if r.endswith(".*")}
-    return {m for m in found if m not in room and not any(m.startswith(w) for w in wild)}
-
-
-def imports_of(name):
-    tree = ast.parse((LIB / f"{name}.py").read_text())
-    found = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            found |= {alias.name.split(".")[0] for alias in node.names}
-        elif isinstance(node, ast.ImportFrom):
-            if node.module == "lib":
-                found |= {f"lib.{alias.name}" for alias in node.names}
-            elif node.module.startswith("lib."):
-                found.add(node.module)
-            else:
-                found.add(node.module.split(".")[0])
-    return found
-
-
-@pytest.mark.parametrize("name", sorted(ROOMS))
-def test_math_module_imports_only_its_rooms(name):
-    extra = imports_of(name) - ROOMS[name]
-    assert not extra, f"lib/{name}.py imports {sorted(extra)}"
+def test_the_unchanged_copy_breaks_no_contract(tmp_path):
+    # the copy the cases above change is checked as the checkout is
+    shutil.copytree(LIB, tmp_path / "lib", ignore=shutil.ignore_patterns("__pycache__"))
+    returncode, broken, output = lint_imports(tmp_path)
+    assert broken == set(), output
+    assert returncode == 0
 
 
 @pytest.mark.parametrize("module", MATH_MODULES)
@@ -206,24 +165,10 @@ print(len(names), blocked, failed)
 
 
 def test_the_package_needs_only_numpy_scipy_and_shapely():
-    import tomllib
-
-    project = tomllib.loads((LIB.parent / "pyproject.toml").read_text())["project"]
+    project = tomllib.loads(PYPROJECT.read_text())["project"]
     assert sorted(project["dependencies"]) == ["numpy", "scipy", "shapely"]
     assert project["optional-dependencies"]["plot"] == ["matplotlib"]
     assert "ipywidgets" in project["optional-dependencies"]["widgets"]
-
-
-def test_every_module_of_the_bug_package_has_a_room():
-    present = {f"bug/{p.stem}" for p in (LIB / "bug").glob("*.py")}
-    assert present <= set(BUG_ROOMS), sorted(present - set(BUG_ROOMS))
-
-
-@pytest.mark.parametrize("name", sorted(BUG_ROOMS))
-def test_bug_module_imports_only_its_rooms(name):
-    assert (LIB / f"{name}.py").exists(), f"a room for lib/{name}.py, which is gone"
-    extra = allowed(imports_of(name), BUG_ROOMS[name])
-    assert not extra, f"lib/{name}.py imports {sorted(extra)}"
 
 
 def private_imports(path):
@@ -249,14 +194,3 @@ def test_the_private_import_check_sees_one():
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
         f.write("from lib.bug.sensor import _edge_table\nfrom lib.bug import scan\n")
     assert private_imports(Path(f.name)) == [("lib.bug.sensor", "_edge_table")]
-
-
-def test_every_module_of_the_plotting_package_has_a_room():
-    present = {f"plotting/{p.stem}" for p in (LIB / "plotting").glob("*.py")}
-    assert present == set(PLOTTING_ROOMS), sorted(present ^ set(PLOTTING_ROOMS))
-
-
-@pytest.mark.parametrize("name", sorted(PLOTTING_ROOMS))
-def test_plotting_module_imports_only_its_rooms(name):
-    extra = allowed(imports_of(name), PLOTTING_ROOMS[name])
-    assert not extra, f"lib/{name}.py imports {sorted(extra)}"
