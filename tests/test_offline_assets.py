@@ -93,3 +93,29 @@ def test_only_a_page_with_a_panel_loads_the_panels_script():
     offline_assets._load_panel_script(app, "with", "page.html", {"body": panel}, None)
     offline_assets._load_panel_script(app, "without", "page.html", {"body": "<p>text</p>"}, None)
     assert added == [(widgets.PANEL_SCRIPT, {"loading_method": "defer"})]
+
+
+def locked(name):
+    """The version requirements.lock pins for ``name``."""
+    lock = (Path(__file__).parents[1] / "requirements.lock").read_text()
+    (line,) = [x for x in lock.splitlines() if x.startswith(f"{name}==")]
+    return line.split("==")[1].split()[0]
+
+
+def test_the_locked_myst_nb_is_the_release_the_module_was_read_against():
+    assert locked("myst-nb") in offline_assets.MYST_NB_TESTED
+
+
+def test_the_installed_myst_nb_passes_the_version_check():
+    offline_assets.check_version()  # raises on a release not in MYST_NB_TESTED
+
+
+def test_another_myst_nb_is_refused_naming_the_internal_and_the_fix():
+    from sphinx.errors import ExtensionError
+
+    with pytest.raises(ExtensionError) as caught:
+        offline_assets.check_version("1.5.0")
+    message = str(caught.value)
+    assert "1.5.0" in message
+    assert "NbMetadataCollector" in message
+    assert "remove _drop_unused_widget_scripts" in message

@@ -27,6 +27,27 @@ print_edition = load("print_edition", "book/_ext/print_edition.py")
 check_pdf = load("check_pdf", "tests/check_pdf.py")
 
 
+def test_the_locked_myst_nb_is_the_release_the_module_was_read_against():
+    lock = (ROOT / "requirements.lock").read_text()
+    (line,) = [x for x in lock.splitlines() if x.startswith("myst-nb==")]
+    assert line.split("==")[1].split()[0] in print_edition.MYST_NB_TESTED
+
+
+def test_the_installed_myst_nb_passes_the_version_check():
+    print_edition.check_version()  # raises on a release not in MYST_NB_TESTED
+
+
+def test_another_myst_nb_is_refused_naming_the_internals_and_the_fix():
+    from sphinx.errors import ExtensionError
+
+    with pytest.raises(ExtensionError) as caught:
+        print_edition.check_version("1.5.0")
+    message = str(caught.value)
+    assert "1.5.0" in message
+    assert '["js_files"]["ipywidgets_state"]' in message
+    assert "nb_mime_priority_overrides" in message
+
+
 def test_key_frames_show_a_short_animation_whole():
     assert print_edition.key_frames(5) == [0, 1, 2, 3, 4]
 

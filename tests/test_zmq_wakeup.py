@@ -60,3 +60,30 @@ def test_jupyter_clients_own_send_leaves_the_wait_asleep():
     zmq_wakeup can go."""
     waited = asyncio.run(_wait_after_a_send(zmq_wakeup._send))
     assert waited >= WAIT  # asleep until its timeout
+
+
+def locked(name):
+    """The version requirements.lock pins for ``name``."""
+    lock = (Path(__file__).parents[1] / "requirements.lock").read_text()
+    (line,) = [x for x in lock.splitlines() if x.startswith(f"{name}==")]
+    return line.split("==")[1].split()[0]
+
+
+def test_the_locked_jupyter_client_is_one_the_patch_was_checked_on():
+    assert locked("jupyter-client") in zmq_wakeup.TESTED
+
+
+def test_the_installed_jupyter_client_passes_the_version_check():
+    zmq_wakeup.check_version()  # raises on a release not in TESTED
+
+
+def test_another_release_is_refused_naming_the_test_and_the_fix():
+    try:
+        zmq_wakeup.check_version("8.11.0")
+    except zmq_wakeup.UntestedRelease as exc:
+        message = str(exc)
+    else:
+        message = ""
+    assert "8.11.0" in message
+    assert zmq_wakeup.STALL_TEST in message
+    assert "remove zmq_wakeup" in message

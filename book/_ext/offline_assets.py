@@ -14,7 +14,30 @@ The panels' front end (``lib.widgets.front_end_script``: the model and the view 
 show a panel load it: a page with three panels fetches it once, not three times.
 """
 
+from importlib.metadata import version
 from pathlib import Path
+
+from sphinx.errors import ExtensionError
+
+# myst-nb offers no public way to drop a page's scripts: _drop_unused_widget_scripts edits the
+# per-page scripts that myst-nb's NbMetadataCollector (myst_nb.sphinx_, not a public module)
+# keeps, and matches its HTML for a widget view; both were read from this release
+MYST_NB_TESTED = ("1.4.0",)
+
+
+def check_version(found=None):
+    """Refuse a myst-nb release other than the ones this module was read against."""
+    found = found or version("myst-nb")
+    if found not in MYST_NB_TESTED:
+        raise ExtensionError(
+            "book/_ext/offline_assets.py edits myst_nb.sphinx_.NbMetadataCollector's per-page "
+            f"js_files and matches myst-nb's widget-view HTML, read from myst-nb "
+            f"{', '.join(MYST_NB_TESTED)}; this is {found}. If the release offers a setting "
+            "that leaves the widget state off a page without widget views, use it and remove "
+            "_drop_unused_widget_scripts; else check that tests/test_offline_assets.py passes "
+            f"and add {found} to offline_assets.MYST_NB_TESTED."
+        )
+
 
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 PANEL = 'class="book-panel"'
@@ -70,6 +93,7 @@ def _load_panel_script(app, pagename, templatename, context, doctree):
 
 
 def setup(app):
+    check_version()
     app.connect("config-inited", _no_widget_scripts, priority=900)
     app.connect("builder-inited", _write_panel_script)
     app.connect("html-page-context", _load_panel_script)

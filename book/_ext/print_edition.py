@@ -21,16 +21,40 @@ import io
 import json
 import os
 import re
+from importlib.metadata import version
 from pathlib import Path
 
 from docutils import nodes
 from sphinx import addnodes
+from sphinx.errors import ExtensionError
 from sphinx.transforms import SphinxTransform
 from sphinx.transforms.post_transforms import SphinxPostTransform
 from sphinx.util import logging
 from sphinx_jupyterbook_latex.nodes import RootHeader
 
 logger = logging.getLogger(__name__)
+
+# What this module reads of myst-nb that is not public, as myst-nb 1.4.0 writes it: a widget
+# view's output as a <script type="application/vnd.jupyter.widget-view+json"> in a raw HTML
+# node (WIDGET_VIEW), and the notebook's widget state as the body of the "ipywidgets_state"
+# entry of env.nb_metadata[docname]["js_files"] (myst_nb.sphinx_.NbMetadataCollector)
+MYST_NB_TESTED = ("1.4.0",)
+
+
+def check_version(found=None):
+    """Refuse a myst-nb release other than the ones this module was read against."""
+    found = found or version("myst-nb")
+    if found not in MYST_NB_TESTED:
+        raise ExtensionError(
+            "book/_ext/print_edition.py reads a panel's widget state from "
+            'env.nb_metadata[docname]["js_files"]["ipywidgets_state"] and its view from '
+            f"myst-nb's widget-view HTML, as myst-nb {', '.join(MYST_NB_TESTED)} writes them; "
+            f"this is {found}. The fix that removes both: each panel offers its print form "
+            "(its starting figure and controls) as a mime output of its own, which the LaTeX "
+            "builder picks through nb_mime_priority_overrides. Until then, build make pdf, "
+            f"check its panels, and add {found} to print_edition.MYST_NB_TESTED."
+        )
+
 
 WIDGET_VIEW = re.compile(
     r'<script type="application/vnd\.jupyter\.widget-view\+json">(.*?)</script>', re.S
@@ -253,5 +277,6 @@ def _on_builder_inited(app):
 
 
 def setup(app):
+    check_version()
     app.connect("builder-inited", _on_builder_inited)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

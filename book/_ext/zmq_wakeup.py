@@ -21,16 +21,43 @@ module, none.
 The fix: after each send on an asyncio channel, read ``zmq.EVENTS`` through the asyncio socket,
 which makes pyzmq schedule its handler when a message is waiting for a pending poll or recv.
 No jupyter_client or nbclient release (in the locked index) fixes this; when one does, drop
-this module. Installed by ``setup`` for the Sphinx builds (myst-nb executes the notebooks in
-the build's process) and by ``install`` for the grader.
+this module. ``install`` refuses a jupyter_client release it was not checked against
+(``TESTED``), naming the test that tells whether the release still needs it. Installed by
+``setup`` for the Sphinx builds (myst-nb executes the notebooks in the build's process) and
+by ``install`` for the grader.
 """
 
 import asyncio
+from importlib.metadata import version
 
 import zmq
 from jupyter_client.channels import AsyncZMQSocketChannel
 
 _send = AsyncZMQSocketChannel.send
+
+# the jupyter_client releases whose send is known to lose the wake-up (the test below shows it
+# on each): the patch replaces that send, an internal of jupyter_client, process-wide
+TESTED = ("8.10.0",)
+STALL_TEST = "tests/test_zmq_wakeup.py::test_jupyter_clients_own_send_leaves_the_wait_asleep"
+
+
+class UntestedRelease(RuntimeError):
+    """jupyter_client is a release this patch was not checked against."""
+
+
+def check_version(found=None):
+    """Refuse a jupyter_client release other than ``TESTED``, saying what to do: the patch
+    replaces ``AsyncZMQSocketChannel.send``, whose body a release may change or fix."""
+    found = found or version("jupyter_client")
+    if found not in TESTED:
+        raise UntestedRelease(
+            f"book/_ext/zmq_wakeup.py replaces jupyter_client's AsyncZMQSocketChannel.send, "
+            f"checked on jupyter_client {', '.join(TESTED)}; this is {found}. Run {STALL_TEST}: "
+            "if it fails, the release wakes the wait itself and the fix is to remove "
+            "zmq_wakeup (book/_ext/zmq_wakeup.py, its two lines in book/_config.yml, its "
+            "install() in the grader and the execution cache, tests/test_zmq_wakeup.py); if "
+            f"it passes, add {found} to zmq_wakeup.TESTED."
+        )
 
 
 def _send_and_wake(self, msg):
@@ -46,7 +73,9 @@ def _send_and_wake(self, msg):
 
 
 def install():
-    """Patch jupyter_client's asyncio channels (idempotent)."""
+    """Patch jupyter_client's asyncio channels (idempotent), on a release it was checked
+    against (``check_version``)."""
+    check_version()
     AsyncZMQSocketChannel.send = _send_and_wake
 
 
