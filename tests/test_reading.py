@@ -11,28 +11,67 @@ SPEC = importlib.util.spec_from_file_location(
 reading = importlib.util.module_from_spec(SPEC)
 SPEC.loader.exec_module(reading)
 
-# what docutils 0.21 writes for two citations
-DOCUTILS = (
-    '<div role="list" class="citation-list">\n'
-    '<div class="citation" id="id4" role="doc-biblioentry">\n'
-    '<span class="label"><span class="fn-bracket">[</span>Cra05<span class="fn-bracket">]'
-    "</span></span>\n<p>Craig, J. J.</p>\n</div>\n"
-    '<div class="citation" id="id3" role="doc-biblioentry">\n<p>Lumelsky.</p>\n</div>\n'
-    "</div>\n"
-)
+CITATIONS = """\
+See [Cra05]_ and [Lum87]_.
+
+.. [Cra05] Craig, J. J.
+.. [Lum87] Lumelsky.
+
+A paragraph.
+
+.. [Cho05] Choset.
+"""
+
+
+def html(translator=None):
+    """The body docutils' HTML5 writer makes of CITATIONS, with ``translator`` if given."""
+    from docutils.core import publish_parts
+    from docutils.writers.html5_polyglot import Writer
+
+    writer = Writer()
+    if translator is not None:
+        writer.translator_class = translator
+    return publish_parts(CITATIONS, writer=writer)["body"]
+
+
+def book_translator():
+    """docutils' translator with the citation visitor the book's HTML builders use."""
+    from docutils.writers.html5_polyglot import HTMLTranslator
+
+    return type("Book", (HTMLTranslator,), {"visit_citation": reading.visit_citation})
 
 
 def test_every_citation_becomes_a_list_item_of_its_list():
-    fixed = reading.listitem_citations(DOCUTILS)
+    fixed = html(book_translator())
     assert "doc-biblioentry" not in fixed
-    assert fixed.count('role="listitem"') == 2
-    assert '<div class="citation" id="id4" role="listitem">' in fixed
-    assert fixed.replace('role="listitem"', 'role="doc-biblioentry"') == DOCUTILS
+    assert fixed.count('role="listitem"') == 3
 
 
-def test_a_page_without_citations_is_left_as_it_is():
-    body = '<p role="doc-biblioentry">quoted in prose, not a citation div</p>'
-    assert reading.listitem_citations(body) == body
+def test_the_citations_are_written_as_docutils_writes_them_but_for_the_role():
+    # docutils' own output for the same text, with the one attribute changed (so that the
+    # lists, their classes and ids and the entries' text stay as they were)
+    own = html()
+    assert own.count('role="doc-biblioentry"') == 3
+    assert html(book_translator()) == own.replace('role="doc-biblioentry"', 'role="listitem"')
+
+
+def test_each_run_of_citations_is_one_list():
+    fixed = html(book_translator())
+    assert fixed.count('<div role="list" class="citation-list">') == 2
+
+
+def test_the_book_writes_citations_through_its_visitor():
+    from types import SimpleNamespace
+
+    calls = []
+    app = SimpleNamespace(
+        connect=lambda *args, **kwargs: None,
+        add_node=lambda node, **kwargs: calls.append((node, kwargs)),
+    )
+    reading.setup(app)
+    from docutils import nodes
+
+    assert calls == [(nodes.citation, {"override": True, "html": (reading.visit_citation, None)})]
 
 
 def _book_like(n_exercises, n_solutions, orphans=0):

@@ -5,8 +5,9 @@ The citation list: docutils writes the references page's citations as
 ARIA 1.2 deprecated doc-biblioentry, and a list whose children are not list items is
 announced as an empty list (axe: aria-required-children, critical). Each entry becomes a
 ``role="listitem"``; the list, its classes, ids and look stay as they were. Neither docutils
-nor sphinxcontrib-bibtex offers a setting for that role, so the page's body is corrected as it
-is written (html-page-context), and only that attribute.
+nor sphinxcontrib-bibtex offers a setting for that role, so the HTML builders write a citation
+through a visitor of the book's own (Sphinx's ``add_node``, the public way to change how a
+node is written): docutils' own ``visit_citation`` with that one attribute changed.
 
 The exercises' and solutions' content: sphinx-exercise gives every exercise's content the id
 ``exercise-content`` and every solution's ``solution-content``, so a chapter with four of each
@@ -19,16 +20,15 @@ The theme's search and colour-mode buttons are corrected by template overrides i
 book/_templates, and the layout on a narrow screen by book/_static/reading.css.
 """
 
-import re
-
 from docutils import nodes
 
-BIBLIOENTRY = re.compile(r'(<div\b[^>]*\bclass="citation"[^>]*?)\srole="doc-biblioentry"')
 
-
-def listitem_citations(body):
-    """The body with every citation entry a list item of its citation list."""
-    return BIBLIOENTRY.sub(r'\1 role="listitem"', body)
+def visit_citation(self, node):
+    """docutils' HTML for a citation (docutils 0.21, ``_html_base``), the entry a list item of
+    its citation list (``role="listitem"``, not the deprecated ``doc-biblioentry``)."""
+    if not isinstance(node.previous_sibling(), type(node)):
+        self.body.append('<div role="list" class="citation-list">\n')
+    self.body.append(self.starttag(node, "div", classes=[node.tagname], role="listitem"))
 
 
 SHARED_IDS = ("exercise-content", "solution-content")
@@ -62,13 +62,8 @@ def _resolved(app, doctree, docname):
     unique_content_ids(doctree)
 
 
-def _fix_page(app, pagename, templatename, context, doctree):
-    body = context.get("body")
-    if body and "doc-biblioentry" in body:
-        context["body"] = listitem_citations(body)
-
-
 def setup(app):
     app.connect("doctree-resolved", _resolved)
-    app.connect("html-page-context", _fix_page)
+    # docutils' own depart_citation closes the entry and the list
+    app.add_node(nodes.citation, override=True, html=(visit_citation, None))
     return {"parallel_read_safe": True, "parallel_write_safe": True}
