@@ -1,6 +1,6 @@
 """The lib reference (book/appendix/lib_reference.md, book/_ext/lib_reference.py): it builds
 with Sphinx's -W -n from lib's docstrings, and every public name of every module of lib is in
-it.
+it, and the theme gives every page a first tab stop that skips to its content.
 
 The page is built alone, in a small Sphinx project with the book's own autodoc and numpydoc
 settings (read from book/_config.yml) and the book's extension, so that no notebook runs; the
@@ -19,6 +19,7 @@ import pkgutil
 import subprocess
 import sys
 import types
+from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
@@ -77,7 +78,8 @@ def documented_as(module, name, everything):
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    """(the build's return code, its warnings, the set of names in its objects.inv)."""
+    """(the build's return code, its warnings, the set of names in its objects.inv, the
+    page's HTML)."""
     base = tmp_path_factory.mktemp("reference")
     src = base / "src"
     src.mkdir()
@@ -89,6 +91,12 @@ def built(tmp_path_factory):
         if k.startswith(("autodoc_", "numpydoc_"))
     }
     settings["myst_enable_extensions"] = config["parse"]["myst_enable_extensions"]
+    # the book's theme (jupyter-book's default) with its templates, for the page's frame
+    settings["html_theme"] = "sphinx_book_theme"
+    settings["html_context"] = config["sphinx"]["config"]["html_context"]
+    settings["templates_path"] = [
+        str(BOOK / t) for t in config["sphinx"]["config"]["templates_path"]
+    ]
     settings["extensions"] = ["myst_parser", "sphinx.ext.mathjax", "lib_reference"]
     conf = [f"import sys\nsys.path.insert(0, {str(BOOK / '_ext')!r})"]
     conf += [f"{k} = {v!r}" for k, v in settings.items()]
@@ -105,18 +113,19 @@ def built(tmp_path_factory):
     with open(out / "objects.inv", "rb") as f:
         inventory = InventoryFile.load(f, "", lambda a, b: b)
     names = {name for objects in inventory.values() for name in objects}
-    return run.returncode, run.stderr, names
+    page = (out / "index.html").read_text(encoding="utf-8")
+    return run.returncode, run.stderr, names, page
 
 
 def test_the_reference_builds_with_no_warning(built):
-    returncode, warnings, _ = built
+    returncode, warnings, _, _ = built
     assert warnings == ""
     assert returncode == 0
 
 
 @pytest.mark.parametrize("module", modules(), ids=lambda m: m.__name__)
 def test_every_public_name_of_the_module_is_in_the_reference(built, module):
-    _, _, names = built
+    _, _, names, _ = built
     everything = modules()
     missing = sorted(
         n for n in public_names(module) if not documented_as(module, n, everything) & names
@@ -125,7 +134,7 @@ def test_every_public_name_of_the_module_is_in_the_reference(built, module):
 
 
 def test_every_module_of_lib_has_a_section_of_its_own(built):
-    _, _, names = built
+    _, _, names, _ = built
     assert {m.__name__ for m in modules()} <= names
 
 
@@ -199,3 +208,63 @@ def test_the_extension_reads_each_assignment_and_its_trailing_comment(tmp_path):
 def test_a_comment_reads_as_written(text):
     doctree = publish_doctree(lib_reference.literal(text), settings_overrides={"report_level": 1})
     assert doctree.astext() == text
+
+
+class TabStops(HTMLParser):
+    """The elements of a page that Tab reaches, in document order: (tag, attributes, text)."""
+
+    FOCUSABLE = {"button", "select", "textarea", "summary", "iframe"}
+
+    def __init__(self):
+        super().__init__()
+        self.stops, self.ids, self._open = [], set(), None
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if "id" in attrs:
+            self.ids.add(attrs["id"])
+        tabindex = attrs.get("tabindex")
+        if tabindex is not None and int(tabindex) < 0:
+            return
+        if (
+            (tag == "a" and "href" in attrs)
+            or tag in self.FOCUSABLE
+            or (tag == "input" and attrs.get("type") != "hidden")
+            or tabindex is not None
+        ):
+            self.stops.append([tag, attrs, ""])
+            self._open = tag
+
+    def handle_endtag(self, tag):
+        if tag == self._open:
+            self._open = None
+
+    def handle_data(self, data):
+        if self._open:
+            self.stops[-1][2] += data
+
+
+def tab_stops(page):
+    parser = TabStops()
+    parser.feed(page)
+    return parser
+
+
+def test_the_first_tab_stop_of_a_page_skips_to_its_content(built):
+    # the theme (pydata-sphinx-theme, under sphinx-book-theme) opens every page with a
+    # "Skip to main content" link, shown when it has the focus
+    _, _, _, page = built
+    stops = tab_stops(page)
+    tag, attrs, text = stops.stops[0]
+    assert (tag, attrs.get("href"), text.strip()) == ("a", "#main-content", "Skip to main content")
+    assert "main-content" in stops.ids
+
+
+def test_the_tab_stop_finder_sees_a_control_before_the_link():
+    page = (
+        '<body><div id="x" tabindex="-1">no stop</div><input type="hidden">'
+        '<button>first</button><a href="#main-content">Skip</a><main id="main-content"></body>'
+    )
+    stops = tab_stops(page)
+    assert [s[0] for s in stops.stops] == ["button", "a"]
+    assert stops.ids == {"x", "main-content"}
