@@ -100,6 +100,7 @@ sphinx:
       undoc-members: true
       member-order: bysource
     autodoc_typehints: none
+    toc_object_entries: false  # the page's contents list its modules, not its 400 names
     numpydoc_show_class_members: false  # autodoc lists a class's members itself
     numpydoc_class_members_toctree: false
     numfig: true

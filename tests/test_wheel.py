@@ -164,9 +164,10 @@ def test_every_imported_module_comes_from_the_new_environment(installed):
 def test_no_checkout_is_on_the_childs_path(installed):
     _, found, _ = installed
     on_path = [p for p in found["path"] if p and Path(p).resolve().is_relative_to(ROOT)]
-    # this venv's site-packages lies in the checkout (.venv) and is on the path for numpy and
-    # the rest; the checkout itself, and lib's folder in it, are not
-    assert on_path == [sysconfig.get_path("purelib")]
+    # this venv's site-packages, on the path for numpy and the rest, may lie in the checkout
+    # (make's .venv); the checkout itself, and lib's folder in it, are not on the path
+    borrowed = sysconfig.get_path("purelib")
+    assert on_path == ([borrowed] if Path(borrowed).resolve().is_relative_to(ROOT) else [])
 
 
 def test_the_borrowed_site_packages_holds_no_lib():
