@@ -101,6 +101,8 @@ sphinx:
       member-order: bysource
     autodoc_typehints: none
     toc_object_entries: false  # the page's contents list its modules, not its 400 names
+    # a signature longer than this takes one line per argument (in the page and in print)
+    python_maximum_signature_line_length: 72
     numpydoc_show_class_members: false  # autodoc lists a class's members itself
     numpydoc_class_members_toctree: false
     numfig: true

@@ -88,7 +88,7 @@ def built(tmp_path_factory):
     settings = {
         k: v
         for k, v in config["sphinx"]["config"].items()
-        if k.startswith(("autodoc_", "numpydoc_", "toc_object_"))
+        if k.startswith(("autodoc_", "numpydoc_", "toc_object_", "python_"))
     }
     settings["myst_enable_extensions"] = config["parse"]["myst_enable_extensions"]
     # the book's theme (jupyter-book's default) with its templates, for the page's frame
