@@ -6,7 +6,8 @@ share (``book/_build/.jupyter_cache``), which holds what the PDF printed.
 Fails (exit 1, every failure listed) when the PDF is missing; when the title of a chapter,
 the intro, the errata or the references is not in its text (pdftotext), or a part of the
 table of contents is not printed as "Part N" over its name; when the text holds "??" (an
-unresolved reference); when it places fewer images than the executed chapters show figures,
+unresolved reference) or an assert statement (the folded proof cells stay out of print);
+when it places fewer images than the executed chapters show figures,
 animations and panels, or numbers other figures than the HTML edition (when built); when a
 chapter's captioned figures are not all numbered "Fig. N.M" with N the chapter; when an
 animation or a panel lacks its print caption; or when LaTeX's log reports an undefined
@@ -36,6 +37,12 @@ QUOTES = str.maketrans(
         "\u2011": "-",
         "\u2013": "-",
     }
+)
+
+
+# an assert statement as pdftotext prints it (the prose may name the keyword: "ends in an assert")
+ASSERT_STATEMENT = re.compile(
+    r"\bassert\s+(not\s+)?[\w.\[\]()]+\s*(==|!=|<=|>=|<|>|\(|\.|,|\bis\b|\bin\b)"
 )
 
 
@@ -143,6 +150,12 @@ def check(book):
             failures.append(
                 f"the part {part['caption']!r} is not printed as {number} over its name"
             )
+
+    # the folded cells (the proofs) leave the printed body: no assert is printed
+    code = ASSERT_STATEMENT.search(text)
+    if code:
+        at = code.start()
+        failures.append(f"an assert in the PDF: ...{text[max(at - 80, 0) : at + 40]}...")
 
     if "??" in text:
         at = text.index("??")

@@ -9,6 +9,10 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from docutils import nodes
+from docutils.frontend import get_default_settings
+from docutils.parsers.rst import Parser
+from docutils.utils import new_document
 from PIL import Image
 
 from lib import plotting
@@ -216,3 +220,49 @@ def test_figure_counts_tell_figures_animations_and_panels_apart(tmp_path):
     notebook = tmp_path / "n.ipynb"
     notebook.write_text(json.dumps({"cells": cells}))
     assert check_pdf.figure_counts(notebook) == (1, 2, 1, 1)
+
+
+def _cell(tags, output=True):
+    cell = nodes.container(classes=["cell"] + [f"tag_{t}" for t in tags])
+    cell += nodes.container("", nodes.literal_block("", "assert x"), classes=["cell_input"])
+    if output:
+        cell += nodes.container("", nodes.paragraph("", "a result"), classes=["cell_output"])
+    return cell
+
+
+def _printed(*cells):
+    document = new_document("test", get_default_settings(Parser))
+    for cell in cells:
+        document += cell
+    print_edition.FoldedSources(document).apply()
+    return document
+
+
+def test_a_folded_cell_prints_its_output_without_its_source():
+    document = _printed(_cell(["hide-input"]))
+    assert "assert x" not in document.astext()
+    assert "a result" in document.astext()
+
+
+def test_a_shown_cell_prints_its_source():
+    document = _printed(_cell(["keep_output"]))
+    assert "assert x" in document.astext()
+
+
+def test_a_folded_cell_with_no_output_leaves_no_empty_box():
+    document = _printed(_cell(["hide-input"], output=False), _cell([]))
+    assert len(list(document.findall(nodes.container))) == 3  # the shown cell and its two parts
+
+
+@pytest.mark.parametrize(
+    ("text", "found"),
+    [
+        ("assert np.allclose(x, y)", True),
+        ("assert worst < 1e-14", True),
+        ("assert not ok.any()", True),
+        ("every claim ends in an assert that would stop the build", False),
+        ("an assert over enough cases", False),
+    ],
+)
+def test_the_pdf_check_tells_an_assert_statement_from_the_word(text, found):
+    assert bool(check_pdf.ASSERT_STATEMENT.search(text)) is found

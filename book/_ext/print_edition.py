@@ -11,6 +11,10 @@ what the reader is looking at and where it moves:
 - a panel becomes its starting figure, as its ``Output`` widget drew it when the notebook ran,
   with the starting value of every control.
 
+The cells that prove the text (tagged ``hide-input``: folded behind a button in the HTML
+edition) leave the printed body: their source goes, their outputs (a table, a printed
+result) stay, and the numbers they glue into the prose are printed where the prose has them.
+
 It also turns the table of contents' part captions into LaTeX parts without repeating the
 word (``Part I: the arm`` would print as "Part I / Part I: the arm") and starts the appendix
 with LaTeX's ``\\appendix``, so its chapters are lettered. Every other builder is left alone.
@@ -214,6 +218,28 @@ class StillOutputs(SphinxTransform):
         return self.document[key]
 
 
+class FoldedSources(SphinxTransform):
+    """The source of every folded cell out of the printed body (its outputs stay).
+
+    A code cell's tags reach the doctree as its container's classes (``tag_<tag>``, which
+    myst-nb documents for styling), its source as the child of class ``cell_input``.
+    """
+
+    default_priority = 390  # before StillOutputs, which reads the outputs that stay
+
+    FOLDED = {"tag_hide-input", "tag_hide-cell", "tag_remove-input"}
+
+    def apply(self, **kwargs):
+        for cell in list(self.document.findall(nodes.container)):
+            if not self.FOLDED & set(cell.get("classes", [])):
+                continue
+            for child in list(cell.children):
+                if "cell_input" in child.get("classes", []):
+                    cell.remove(child)
+            if not cell.children:
+                cell.parent.remove(cell)
+
+
 class PrintParts(SphinxPostTransform):
     """Part captions without their "Part N:" prefix, ``\\appendix`` for the appendix, and
     the intro's headings kept with what follows them.
@@ -248,6 +274,7 @@ class PrintParts(SphinxPostTransform):
 
 def _on_builder_inited(app):
     if app.builder.format == "latex":
+        app.add_transform(FoldedSources)
         app.add_transform(StillOutputs)
         app.add_post_transform(PrintParts)
 
