@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyBboxPatch, Polygon
 
-from lib.plotting.style import COLUMN_PX, DPI, TEXT_PX
+from lib.plotting.style import DPI, TEXT_PX, phone_width
 
 FLOW_KINDS = ("terminal", "step", "decision")
 
@@ -15,20 +15,79 @@ FLOW_KINDS = ("terminal", "step", "decision")
 INCHES_PER_UNIT_PT = 0.62 / 8.5
 
 
-def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
+# the layout in data units, at 0.12 units a character of the font: a line's height, the gap
+# between nodes, the gap from a decision to its exit box, the first loop lane's distance from
+# the boxes, the distance between lanes and the margin beyond the outermost
+CHAR, LINE, GAP, EXIT_GAP, LANE, LANE_STEP, MARGIN = 0.12, 0.23, 0.42, 0.55, 0.32, 0.2, 0.12
+POINT = 0.36  # how far a decision's pointed ends reach beyond its text, either side
+
+
+def _lines(text, chars):
+    return len(textwrap.wrap(text, chars))
+
+
+def _layout(steps, wrap, exit_wrap):
+    """Where :func:`flowchart` puts the nodes of ``steps`` (checked) in data units."""
+    if wrap < 12 or exit_wrap < 6:
+        raise ValueError(
+            f"wrap must be 12 or more and exit_wrap 6 or more, got {wrap!r} and {exit_wrap!r}"
+        )
+    for k, step in enumerate(steps):
+        kind = step.get("kind", "step")
+        if kind not in FLOW_KINDS:
+            raise ValueError(f"steps[{k}]['kind'] must be one of {FLOW_KINDS}, got {kind!r}")
+        if kind == "decision" and "no" not in step:
+            raise ValueError(f"steps[{k}] is a decision and needs a 'no' branch")
+        if kind == "decision" and not isinstance(step["no"], str):
+            if not 0 <= int(step["no"]) < k:
+                raise ValueError(
+                    f"steps[{k}]['no'] must loop back to an earlier step, got {step['no']}"
+                )
+    width, exit_width = CHAR * wrap, CHAR * exit_wrap + 0.12
+    between = wrap - int(np.ceil(2 * POINT / CHAR))  # a decision's characters a line
+    chars = [between if s.get("kind") == "decision" else wrap for s in steps]
+    heights = np.array(
+        [0.3 + LINE * _lines(step["text"], c) for step, c in zip(steps, chars, strict=True)]
+    )
+    tops = -np.concatenate([[0.0], np.cumsum(heights + GAP)[:-1]])
+    exits = [
+        0.3 + LINE * _lines(s["no"], exit_wrap) if isinstance(s.get("no"), str) else None
+        for s in steps
+    ]
+    lanes = sum(s.get("kind") == "decision" and not isinstance(s["no"], str) for s in steps)
+    left = LANE + LANE_STEP * (lanes - 1) + MARGIN if lanes else MARGIN
+    right = EXIT_GAP + exit_width + MARGIN if any(e is not None for e in exits) else MARGIN
+    return {
+        "width": width,
+        "exit_width": exit_width,
+        "chars": chars,
+        "heights": heights,
+        "tops": tops,
+        "centres": tops - heights / 2,
+        "exits": exits,
+        "xlim": (-width / 2 - left, width / 2 + right),
+        "ylim": (tops[-1] - heights[-1] - 0.1, 0.1),
+    }
+
+
+def flowchart(ax, steps, *, wrap=50, fontsize=8.5, exit_wrap=None):
     """Draw a top-down flowchart of ``steps`` on ``ax``; return its artists.
 
     Each step is a dict with ``"text"`` and an optional ``"kind"``: ``"terminal"`` (rounded
-    box), ``"step"`` (box, the default) or ``"decision"`` (diamond). The flow runs from each
-    node to the next; a decision's next node is its "yes" branch, and its ``"no"`` entry is
-    either a string, the text of an exit box drawn to the right, or the index of an earlier
-    step, to which a loop is drawn on the left. Returns a dict with ``"nodes"`` (one patch per
-    step, in order), ``"texts"`` and ``"arrows"``. Raises ``ValueError`` for an unknown kind,
-    a decision without ``"no"`` or a loop that does not go back.
+    box), ``"step"`` (box, the default) or ``"decision"`` (a diamond flattened to a hexagon,
+    pointed at its two branches, so that it holds its text in about a box's height). The flow
+    runs from each node to the next; a decision's next node is its "yes" branch, and its
+    ``"no"`` entry is either a string, the text of an exit box drawn to the right, or the
+    index of an earlier step, to which a loop is drawn on the left, each loop in a lane of its
+    own. A box is as wide as ``wrap`` characters, a decision's text is wrapped to fit between
+    its points, and an exit box's at ``exit_wrap`` (by default about half of ``wrap``).
+    Returns a dict with ``"nodes"`` (one patch per step, in order), ``"texts"`` and
+    ``"arrows"``. Raises ``ValueError`` for an unknown kind, a decision without ``"no"``, a
+    loop that does not go back, or a ``wrap`` under 12 (``exit_wrap`` under 6) characters.
     """
-    # a box is as wide as ``wrap`` characters, an exit box as half as many
-    exit_wrap = wrap * 26 // 50
-    width, line, gap, exit_width = 0.12 * wrap, 0.22, 0.42, 0.115 * exit_wrap
+    exit_wrap = wrap * 26 // 50 if exit_wrap is None else exit_wrap
+    layout = _layout(steps, wrap, exit_wrap)
+    width, exit_width, tops = layout["width"], layout["exit_width"], layout["tops"]
     artists = {"nodes": [], "texts": [], "arrows": []}
 
     def text(x, y, label, chars=wrap, **kw):
@@ -46,31 +105,20 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
         )
         artists["arrows"].append(a)
 
-    for k, step in enumerate(steps):
-        kind = step.get("kind", "step")
-        if kind not in FLOW_KINDS:
-            raise ValueError(f"steps[{k}]['kind'] must be one of {FLOW_KINDS}, got {kind!r}")
-        if kind == "decision" and "no" not in step:
-            raise ValueError(f"steps[{k}] is a decision and needs a 'no' branch")
-        if kind == "decision" and not isinstance(step["no"], str):
-            if not 0 <= int(step["no"]) < k:
-                raise ValueError(
-                    f"steps[{k}]['no'] must loop back to an earlier step, got {step['no']}"
-                )
-    chars = [wrap * 2 // 3 if s.get("kind") == "decision" else wrap for s in steps]
-    heights = []
-    for step, c in zip(steps, chars, strict=True):
-        h = 0.3 + line * len(textwrap.wrap(step["text"], c))
-        heights.append(h * 1.6 if step.get("kind") == "decision" else h)
-    tops = -np.concatenate([[0.0], np.cumsum(np.array(heights) + gap)[:-1]])
-    centres = tops - np.array(heights) / 2
-
     loops = 0
     for k, step in enumerate(steps):
-        kind, y, h = step.get("kind", "step"), centres[k], heights[k]
+        kind, y, h = step.get("kind", "step"), layout["centres"][k], layout["heights"][k]
         if kind == "decision":
+            flat = width / 2 - POINT
             patch = Polygon(
-                [(-width / 2, y), (0, y + h / 2), (width / 2, y), (0, y - h / 2)],
+                [
+                    (-width / 2, y),
+                    (-flat, y + h / 2),
+                    (flat, y + h / 2),
+                    (width / 2, y),
+                    (flat, y - h / 2),
+                    (-flat, y - h / 2),
+                ],
                 closed=True,
                 facecolor="#fdf1d6",
                 edgecolor="0.2",
@@ -87,19 +135,19 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
             )
         ax.add_patch(patch)
         artists["nodes"].append(patch)
-        text(0, y, step["text"], chars[k])
+        text(0, y, step["text"], layout["chars"][k])
         if k + 1 < len(steps):
             arrow((0, y - h / 2), (0, tops[k + 1]))
             if kind == "decision":
-                text(0.35, y - h / 2 - gap / 2, "yes", color="0.3", style="italic")
+                text(0.3, y - h / 2 - GAP / 2, "yes", color="0.3", style="italic")
         if kind != "decision":
             continue
         no = step["no"]
         if isinstance(no, str):
-            exit_h = 0.3 + line * len(textwrap.wrap(no, exit_wrap))
+            exit_h, x_exit = layout["exits"][k], width / 2 + EXIT_GAP
             ax.add_patch(
                 FancyBboxPatch(
-                    (width / 2 + 0.8, y - exit_h / 2),
+                    (x_exit, y - exit_h / 2),
                     exit_width,
                     exit_h,
                     boxstyle="round,pad=0.02,rounding_size=0.2",
@@ -107,49 +155,80 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5):
                     edgecolor="0.2",
                 )
             )
-            text(width / 2 + 0.8 + exit_width / 2, y, no, exit_wrap)
-            arrow((width / 2, y), (width / 2 + 0.8, y))
-            text(width / 2 + 0.4, y + 0.15, "no", color="0.3", style="italic")
+            text(x_exit + exit_width / 2, y, no, exit_wrap)
+            arrow((width / 2, y), (x_exit, y))
+            text(width / 2 + EXIT_GAP / 2, y + 0.15, "no", color="0.3", style="italic")
         else:
             loops += 1  # each loop its own lane, so that lines never overlap
-            ty, x_out = centres[int(no)], -width / 2 - 0.35 - 0.3 * loops
+            ty = layout["centres"][int(no)]
+            x_out = -width / 2 - LANE - LANE_STEP * (loops - 1)
             (polyline,) = ax.plot([-width / 2, x_out, x_out], [y, y, ty], color="0.2", lw=1.0)
             artists["arrows"].append(polyline)
             arrow((x_out, ty), (-width / 2, ty))
-            text(x_out + 0.25, y + 0.15, "no", color="0.3", style="italic")
-    exits = any(isinstance(s.get("no"), str) for s in steps)
-    lanes = sum(s.get("kind") == "decision" and not isinstance(s["no"], str) for s in steps)
-    ax.set(
-        xlim=(-width / 2 - 0.5 - 0.3 * lanes, width / 2 + (0.9 + exit_width if exits else 0.3)),
-        ylim=(tops[-1] - heights[-1] - 0.1, 0.1),
-    )
+            # beside the decision's point, inside the innermost lane
+            text(-width / 2 - LANE / 2, y + 0.15, "no", color="0.3", style="italic")
+    ax.set(xlim=layout["xlim"], ylim=layout["ylim"])
     ax.set_aspect("equal")
     ax.axis("off")
     return artists
 
 
+def _fitting_wraps(steps, widest):
+    """The ``(wrap, exit_wrap)`` whose chart is at most ``widest`` data units wide and the
+    least high, an exit box taller than its decision counting twice its excess; the widest
+    boxes among equals, and the narrowest chart if none fits."""
+    best, narrowest = None, None
+    has_exits = any(isinstance(s.get("no"), str) for s in steps)
+    for wrap in range(50, 11, -1):
+        for exit_wrap in range(6, wrap + 1) if has_exits else [wrap * 26 // 50]:
+            layout = _layout(steps, wrap, exit_wrap)
+            span = np.ptp(layout["xlim"])
+            if narrowest is None or span < narrowest[0]:
+                narrowest = (span, (wrap, exit_wrap))
+            if span > widest:
+                continue
+            pairs = zip(layout["exits"], layout["heights"], strict=True)
+            excess = sum(max(0.0, e - h) for e, h in pairs if e is not None)
+            score = np.ptp(layout["ylim"]) + 2 * excess
+            if best is None or score < best[0] - 1e-9:
+                best = (score, (wrap, exit_wrap))
+    return (best or narrowest)[1]
+
+
 def flowchart_figure(steps, *, title=None, inches_per_unit=None, wrap=None, **kw):
     """A figure holding :func:`flowchart` of ``steps``, sized so that its text fits the boxes
-    and shows at the style's smallest size (``TEXT_PX`` of :mod:`lib.plotting.style`) in the
-    page's column; returns ``(fig, ax)``.
+    and reads on a phone as on the laptop; returns ``(fig, ax)``.
 
-    By default the text is wrapped at the most characters a line (50 at most) for which the
-    chart fits the column at that size, and ``inches_per_unit`` follows from the font size.
+    The text is set at the style's ``TEXT_PX`` (:mod:`lib.plotting.style`) and the chart is
+    made no wider than :func:`lib.plotting.style.phone_width`, so that a phone's column,
+    which scales a wider image down, still shows its text at ``READ_ON_PHONE_PX`` or more;
+    in the laptop's column it shows at its own size. By default the boxes' and the exit
+    boxes' lines are as long as keep the chart that narrow and least high (``wrap`` sets the
+    boxes' own), ``inches_per_unit`` follows from the font size, and the title is wrapped to
+    the chart's width.
     """
     fig, ax = plt.subplots()
     fontsize = kw.pop("fontsize", TEXT_PX * 72 / DPI)
     ipu = inches_per_unit or INCHES_PER_UNIT_PT * fontsize
-    widest = COLUMN_PX / DPI  # the chart fits the column at the figure's dpi
-    for chars in [wrap] if wrap else range(50, 19, -2):
-        ax.clear()
-        flowchart(ax, steps, wrap=chars, fontsize=fontsize, **kw)
-        if ipu * np.ptp(ax.get_xlim()) <= widest:
-            break
+    # the trimmed image is the chart and 0.1 in of padding either side
+    widest = (phone_width(fontsize * fig.dpi / 72) / fig.dpi - 0.2) / ipu
+    if wrap is None and "exit_wrap" not in kw:
+        wrap, kw["exit_wrap"] = _fitting_wraps(steps, widest)
+    flowchart(ax, steps, wrap=wrap or 50, fontsize=fontsize, **kw)
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    fig.set_size_inches(ipu * (x1 - x0), ipu * (y1 - y0) + 0.5)
-    fig.subplots_adjust(left=0, right=1, bottom=0, top=1 - 0.5 / fig.get_size_inches()[1])
+    title_in = 0.0
     if title:
-        fig.suptitle(title, fontsize=1.2 * fontsize)
+        renderer = fig.canvas.get_renderer()
+        fig.set_size_inches(ipu * (x1 - x0), ipu * (y1 - y0))
+        for chars in range(len(title), 9, -1):  # the longest lines that fit the chart
+            heading = fig.suptitle(textwrap.fill(title, chars), fontsize=1.2 * fontsize)
+            if heading.get_window_extent(renderer).width <= fig.get_figwidth() * fig.dpi:
+                break
+        title_in = heading.get_window_extent(renderer).height / fig.dpi + 0.2
+    fig.set_size_inches(ipu * (x1 - x0), ipu * (y1 - y0) + title_in)
+    fig.subplots_adjust(left=0, right=1, bottom=0, top=1 - title_in / fig.get_size_inches()[1])
+    if title:
+        heading.set_y(1 - 0.1 / fig.get_size_inches()[1])
     return fig, ax
 
 

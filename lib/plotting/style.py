@@ -48,6 +48,7 @@ FOOTNOTE_PX = 12  # the smallest text a reader should have to read [px]
 TEXT_PX = 13  # the smallest text the style sets [px]
 PHONE_PX = 8  # the smallest text a reader should have to read on a phone [px]
 PHONE_TEXT_PX = 8.5  # and the smallest the style sets there [px]
+READ_ON_PHONE_PX = 11  # the least a figure read on a phone shows (flowcharts, panels) [px]
 DPI = 100  # the inline backend's figure dpi
 
 #: The book's colours, in matplotlib's tab10 order: every subject takes its colours from here
@@ -78,37 +79,57 @@ def fontsize(width_in, dpi=DPI, *, px=TEXT_PX, column_px=COLUMN_PX, phone_px=Non
     return size
 
 
-_PHONE = [False]  # inside for_phone
+def phone_width(text_px=TEXT_PX, *, phone_px=READ_ON_PHONE_PX, margin_px=0.5):
+    """The widest image [px] whose ``text_px`` text still shows at ``phone_px`` (and
+    ``margin_px`` more, for what the trimmed image gains at its edges) on a phone's column.
+
+    >>> round(phone_width(), 1)  # the phone's 342 px, times 13 px over 11.5 px
+    386.6
+    """
+    if not text_px > 0 or not phone_px > 0 or not 0 <= margin_px < phone_px:
+        raise ValueError(
+            f"text_px and phone_px must be positive and margin_px in [0, phone_px), got "
+            f"{text_px!r}, {phone_px!r} and {margin_px!r}"
+        )
+    return PHONE_COLUMN_PX * max(1.0, text_px / (phone_px + margin_px))
+
+
+_PHONE = [None]  # inside phone_text: the px its figures' text shows at on a phone
 
 
 @contextlib.contextmanager
-def phone_text():
-    """Figures made inside keep their text at ``PHONE_TEXT_PX`` on a phone as well."""
-    before, _PHONE[0] = _PHONE[0], True
+def phone_text(px=PHONE_TEXT_PX):
+    """Figures made inside keep their text at ``px`` (``PHONE_TEXT_PX``) on a phone too."""
+    if not px > 0:
+        raise ValueError(f"px must be positive, got {px!r}")
+    before, _PHONE[0] = _PHONE[0], px
     try:
         yield
     finally:
         _PHONE[0] = before
 
 
-def for_phone(function):
-    """Decorate a function that makes a figure: the figure's text shows at ``PHONE_TEXT_PX``
-    or more on a phone as well (:func:`phone_text`)."""
+def for_phone(function=None, *, px=PHONE_TEXT_PX):
+    """Decorate a function that makes a figure: the figure's text shows at ``px``
+    (``PHONE_TEXT_PX``) or more on a phone as well (:func:`phone_text`). Written
+    ``@for_phone`` or ``@for_phone(px=READ_ON_PHONE_PX)``."""
 
-    @functools.wraps(function)
-    def made_for_phone(*args, **kwargs):
-        with phone_text():
-            return function(*args, **kwargs)
+    def decorate(function):
+        @functools.wraps(function)
+        def made_for_phone(*args, **kwargs):
+            with phone_text(px):
+                return function(*args, **kwargs)
 
-    return made_for_phone
+        return made_for_phone
+
+    return decorate if function is None else decorate(function)
 
 
 def fit_fonts(fig):
     """Set ``font.size`` for the figure ``fig``'s width, on the laptop's column (and the
     phone's, inside :func:`phone_text`): a ``figure.hooks`` entry of :data:`RC`, called by
     pyplot on every new figure."""
-    phone = PHONE_TEXT_PX if _PHONE[0] else None
-    matplotlib.rcParams["font.size"] = fontsize(fig.get_figwidth(), fig.dpi, phone_px=phone)
+    matplotlib.rcParams["font.size"] = fontsize(fig.get_figwidth(), fig.dpi, phone_px=_PHONE[0])
 
 
 RC = {
