@@ -14,7 +14,7 @@ a whole figure and returns ``(fig, axes)``: its axis, or an array of its axes.
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.ticker import MaxNLocator
+from matplotlib.ticker import MaxNLocator, NullFormatter
 
 from lib import lynxmotion
 from lib.plotting.player import Animation
@@ -25,8 +25,26 @@ ARM_COLOUR = "0.25"
 REACH = lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5  # from the shoulder [m]
 
 
+END_ON = 0.1  # an axis shorter on screen than this share of its length is seen end-on
+
+
+def end_on_axes(elev, azim, *, share=END_ON):
+    """The axes (0 for x, 1 for y, 2 for z) that a 3-D view from ``elev`` and ``azim`` [deg]
+    sees end-on: their length on screen is under ``share`` of their length seen side-on, so
+    their tick labels and name would be drawn in a heap on one spot.
+
+    >>> end_on_axes(0, -90), end_on_axes(90, 0), end_on_axes(25, -60)
+    ([1], [2], [])
+    """
+    e, a = np.radians([elev, azim])
+    towards = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    return [k for k in range(3) if np.sqrt(max(0.0, 1.0 - towards[k] ** 2)) < share]
+
+
 def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60, zoom=1.15):
-    """Fix limits, equal aspect, labels and view of a 3-D axis for the AL5B."""
+    """Fix limits, equal aspect, labels and view of a 3-D axis for the AL5B. An axis the view
+    sees end-on (:func:`end_on_axes`, as y from the side at ``elev=0, azim=-90``) keeps its
+    grid but draws no tick labels and no name, which would lie in a heap on the others'."""
     ax.set_xlim(-reach, reach)
     ax.set_ylim(-reach, reach)
     ax.set_zlim(z_min, lynxmotion.D1 + reach)
@@ -38,6 +56,10 @@ def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60, zoom=1.15):
         axis.set_label_text(f"{name} [m]")
     _pad_labels(ax, zoom)
     ax.view_init(elev=elev, azim=azim)
+    for k in end_on_axes(elev, azim):
+        axis = (ax.xaxis, ax.yaxis, ax.zaxis)[k]
+        axis.set_major_formatter(NullFormatter())
+        axis.set_label_text("")
     return ax
 
 
