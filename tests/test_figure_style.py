@@ -7,6 +7,8 @@ labels move with the data. ``python tests/test_figure_style.py DIR`` saves every
 page's image (``DIR/<case>.png``) and prints what the checks find, figure by figure.
 """
 
+import ast
+import json
 import sys
 from pathlib import Path
 from unittest import mock
@@ -27,6 +29,7 @@ from lib.plotting import style  # noqa: E402
 
 LEGEND_SHARE = 0.02  # of an axis's plotted points, at most, under its legend
 TOLERANCE_PX = 1.0  # text boxes are shrunk by this before they are compared
+READ_ON_PHONE_PX = 11  # the least a figure read on a phone may show its text at [CSS px]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -357,6 +360,16 @@ def parallel_modes(seed):
     ]
 
 
+def assemblies(seed):
+    """The assembly modes of one set of actuated angles, as chapter 4 draws P2's (+++), or of
+    a pose drawn with ``seed`` in a mode drawn with it (two to six modes)."""
+    rng = np.random.default_rng(seed)
+    pose = (320.0, 200.0, np.radians(25)) if seed == 0 else _pose(ROBOT, seed)
+    mode = "+++" if seed == 0 else parallel.MODES[rng.integers(len(parallel.MODES))]
+    theta = ROBOT.ik(pose, mode=mode).theta
+    return plotting.assemblies_figure(ROBOT, ROBOT.fk(theta), theta)[0]
+
+
 def workspaces(seed):
     alphas = np.radians([[0, 20, 40, 60, 80], [0, 30], [0, 10, 20, 30, 40, 50, 60]][seed])
     spaces = [ROBOT.workspace(a, resolution=4.0) for a in alphas]
@@ -520,6 +533,7 @@ CASES = {
     "paths_figure": (paths, False, {"paths_figure", "draw_spheres"}),
     "draw_parallel": (parallel_labelled, False, {"draw_parallel"}),
     "parallel_modes_figure": (parallel_modes, False, {"parallel_modes_figure"}),
+    "assemblies_figure": (assemblies, False, {"assemblies_figure"}),
     "workspaces_figure": (workspaces, False, {"workspaces_figure"}),
     "singularity_figure": (singularities, False, {"singularity_figure"}),
     "bug paths (draw_world, draw_path, mode_legend)": (
@@ -538,9 +552,9 @@ CASES = {
     "the IK panel (widgets.ik_figure)": (ik_panel, False, set()),
 }
 NOT_DRAWING = {"Animation", "animation_html"}  # the player: it shows what the others draw
-#: figures made for the phone too (``style.for_phone``: one panel, or panels stacked), whose
-#: text must show at ``style.PHONE_PX`` or more on a phone's column as well; the others
-#: (several panels side by side, the flowchart) are shown smaller there
+#: figures made for the phone too (``style.for_phone``: one panel, or panels stacked, and the
+#: figures read on a phone below), whose text must show at ``style.PHONE_PX`` or more on a
+#: phone's column as well; the others (several panels side by side) are shown smaller there
 FOR_PHONE = {
     "arm_figure",
     "configurations_figure",
@@ -548,6 +562,8 @@ FOR_PHONE = {
     "profiles_figure",
     "paths_figure",
     "the IK panel (widgets.ik_figure)",
+    "assemblies_figure",
+    "flowchart_figure",
 }
 
 
@@ -636,6 +652,249 @@ def test_live_panel_figure_is_readable_in_every_state_sampled(name, bug_panel):
         if wrong:
             problems.append((state, wrong))
     assert not problems, f"{len(problems)} states: {problems[:3]}"
+
+
+# ---------------------------------------------------------------------------------------------
+# The book's own calls, read from its chapters
+
+CHAPTERS = sorted((Path(__file__).parents[1] / "book" / "chapters").glob("*.ipynb"))
+
+
+def _cells(path):
+    """The code cells of a notebook, parsed (IPython's ``%`` and ``!`` lines left out)."""
+    cells = json.loads(path.read_text())["cells"]
+    for k, cell in enumerate(cells):
+        if cell["cell_type"] != "code":
+            continue
+        lines = "".join(cell["source"]).splitlines()
+        code = "\n".join(ln for ln in lines if not ln.lstrip().startswith(("%", "!")))
+        yield k, ast.parse(code)
+
+
+def _value(node, names):
+    """The value of an argument written as a literal, a name assigned a literal earlier in
+    the notebook, ``plotting.NAME``, or ``list(...)`` of one of those; ``None`` otherwise."""
+    if isinstance(node, ast.Name):
+        return names.get(node.id)
+    if isinstance(node, ast.Attribute) and getattr(node.value, "id", None) == "plotting":
+        return getattr(plotting, node.attr)
+    if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "list" and node.args:
+        found = _value(node.args[0], names)
+        return None if found is None else list(found)
+    try:
+        return ast.literal_eval(node)
+    except ValueError:
+        return None
+
+
+def book_calls(function):
+    """Every call ``plotting.<function>(...)`` in the chapters, in order: ``(where, args,
+    kwargs)``, where is ``"<notebook> cell <k>"``, args the positional values (``None`` for
+    one not written as a literal) and kwargs the keywords written as literals, a ``**NAME``
+    of a literal dict spread among them."""
+    found = []
+    for path in CHAPTERS:
+        names = {}
+        for k, tree in _cells(path):
+            for node in ast.walk(tree):
+                if isinstance(node, ast.Assign) and len(node.targets) == 1:
+                    target = node.targets[0]
+                    if isinstance(target, ast.Name):
+                        value = _value(node.value, names)
+                        if value is not None:
+                            names[target.id] = value
+            for node in ast.walk(tree):
+                f = getattr(node, "func", None)
+                if not (
+                    isinstance(node, ast.Call)
+                    and isinstance(f, ast.Attribute)
+                    and f.attr == function
+                    and getattr(f.value, "id", None) == "plotting"
+                ):
+                    continue
+                kwargs = {}
+                for kw in node.keywords:
+                    value = _value(kw.value, names)
+                    if kw.arg is None and isinstance(value, dict):
+                        kwargs.update(value)
+                    elif kw.arg is not None and value is not None:
+                        kwargs[kw.arg] = value
+                args = [_value(a, names) for a in node.args]
+                found.append((f"{path.stem} cell {k}", args, kwargs))
+    return found
+
+
+def test_the_book_calls_are_found():
+    flows = {where.split()[0] for where, _, _ in book_calls("flowchart_figure")}
+    assert {"01_forward_kinematics", "04_parallel_robot", "05_tangent_bug"} <= flows
+    views = book_calls("configurations_figure")
+    assert {"elev", "azim"} <= set().union(*(kw for _, _, kw in views))
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures read on a phone: the flowcharts and the six-assembly figure, laid out so narrow that
+# a 390 px window hardly shrinks them
+
+
+def phone_text_px(fig):
+    """The smallest text of ``fig`` as a 390 px window draws it [CSS px]: its font size in
+    pixels (pt x dpi / 72) times the scale of the page's image, the phone's column over the
+    image's width (1 when the image is narrower)."""
+    texts, _ = draw(fig)
+    width = displayed_width(fig, animated=False)
+    return min(displayed_px(t, fig, width, style.PHONE_COLUMN_PX) for t, _ in texts)
+
+
+BOOK_FLOWCHARTS = [(where, args, kw) for where, args, kw in book_calls("flowchart_figure")]
+
+
+@pytest.mark.parametrize(
+    "where, args, kwargs", BOOK_FLOWCHARTS, ids=[c[0] for c in BOOK_FLOWCHARTS]
+)
+def test_the_book_flowcharts_read_on_a_phone(where, args, kwargs):
+    (steps,) = args
+    assert steps is not None, f"{where}: the steps are not written as a literal"
+    fig, _ = plotting.flowchart_figure(steps, **kwargs)
+    try:
+        found, at_column = phone_text_px(fig), check(fig)
+    finally:
+        plt.close("all")
+    assert found >= READ_ON_PHONE_PX, f"{where}: text at {found:.1f} px on a phone"
+    assert not at_column["small"], f"{where}: small at the column: {at_column['small']}"
+    assert not at_column["overlaps"], f"{where}: texts overlap: {at_column['overlaps']}"
+
+
+def _random_flow(rng):
+    """Steps of a flowchart drawn with ``rng``: one to twelve steps of 1 to 60 words, up to
+    four loops back and up to two exits, the words from a mix of short and long ones."""
+    words = "a the arm joint frame axis step test every leg reaches angle solution".split()
+    words += ["d_followed", "atan2(PP_i - PB_i)", "(eqs 2.11-2.13, corrected: E10)"]
+    steps = [{"text": "start: " + " ".join(rng.choice(words, 3)), "kind": "terminal"}]
+    for _ in range(int(rng.integers(1, 12))):
+        text = " ".join(rng.choice(words, int(rng.integers(1, 61))))
+        kind = rng.choice(["step", "step", "decision", "exit"])
+        if kind == "step" or len(steps) < 2:
+            steps.append({"text": text})
+        elif kind == "decision":
+            steps.append(
+                {"text": text + "?", "kind": "decision", "no": int(rng.integers(1, len(steps)))}
+            )
+        else:
+            no = "stop: " + " ".join(rng.choice(words, int(rng.integers(1, 15))))
+            steps.append({"text": text + "?", "kind": "decision", "no": no})
+    steps.append({"text": "end", "kind": "terminal"})
+    return steps
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_generated_flowcharts_read_on_a_phone(seed):
+    rng = np.random.default_rng(seed)
+    steps = _random_flow(rng)
+    title = " ".join(rng.choice(["flowchart", "of", "the", "procedure", "(report §1.1.1)"], 12))
+    fig, _ = plotting.flowchart_figure(steps, title=title)
+    try:
+        found = phone_text_px(fig)
+    finally:
+        plt.close("all")
+    assert found >= READ_ON_PHONE_PX, f"text at {found:.1f} px on a phone"
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_assembly_modes_read_on_a_phone(seed):
+    fig = assemblies(seed)
+    try:
+        found = phone_text_px(fig)
+    finally:
+        plt.close("all")
+    assert found >= READ_ON_PHONE_PX, f"text at {found:.1f} px on a phone"
+
+
+# ---------------------------------------------------------------------------------------------
+# No axis label over a tick label
+
+
+def labels_on_ticks(fig):
+    """Pairs (axis label, tick label) of ``fig`` whose boxes as drawn meet (each shrunk by the
+    tolerance): every axis's name against every tick label drawn in the figure, 3-D axes
+    included (their texts measured while they are drawn, at their projected place)."""
+    texts, _ = draw(fig)
+    drawn = {id(t): (t, b) for t, b in texts}
+    labels, ticks = [], []
+    for ax in fig.axes:
+        axes = [ax.xaxis, ax.yaxis] + ([ax.zaxis] if ax.name == "3d" else [])
+        for axis in axes:
+            if id(axis.label) in drawn:
+                labels.append(drawn[id(axis.label)])
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                ticks += [drawn[id(t)] for t in (tick.label1, tick.label2) if id(t) in drawn]
+    t = TOLERANCE_PX
+    return [
+        (label.get_text(), tick.get_text())
+        for label, a in labels
+        for tick, b in ticks
+        if min(a.x1, b.x1) - max(a.x0, b.x0) > 2 * t and min(a.y1, b.y1) - max(a.y0, b.y0) > 2 * t
+    ]
+
+
+def _views():
+    """The 3-D figures as the chapters call them (their views and sizes), drawn with this
+    module's postures and paths."""
+    cases = []
+    for where, _, kw in book_calls("configurations_figure"):
+        kw = {k: v for k, v in kw.items() if k not in ("faded",)}
+        for seed in SEEDS:
+            qs = _postures(20 + seed, 2 + seed)
+            labels = [f"set {k}" for k in range(1, len(qs) + 1)]
+            cases.append(
+                (
+                    f"{where}, seed {seed}",
+                    lambda qs=qs, labels=labels, kw=kw: plotting.configurations_figure(
+                        qs, labels, **kw
+                    )[0],
+                )
+            )
+    for where, _, kw in book_calls("arm_figure"):
+        for seed in SEEDS:
+            q = _postures(30 + seed, 1)[0]
+            cases.append(
+                (f"{where}, seed {seed}", lambda q=q, kw=kw: plotting.arm_figure(q, **kw)[0])
+            )
+    for where, _, kw in book_calls("paths_figure"):
+        for seed in SEEDS:
+            via, q = _via(seed)
+            paths = {"rest to rest": lynxmotion.position(trajectory.via_points(q, mode="rest").q)}
+            cases.append(
+                (
+                    f"{where}, seed {seed}",
+                    lambda p=paths, v=via, kw=kw: plotting.paths_figure(p, v, **kw)[0],
+                )
+            )
+    return cases
+
+
+VIEWS = _views()
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_no_axis_label_over_a_tick_label(case, seed):
+    build, _, _ = CASES[case]
+    fig = build(seed)
+    try:
+        found = labels_on_ticks(fig)
+    finally:
+        plt.close("all")
+    assert not found, f"axis labels over tick labels: {found}"
+
+
+@pytest.mark.parametrize("where, build", VIEWS, ids=[w for w, _ in VIEWS])
+def test_no_axis_label_over_a_tick_label_in_the_book_views(where, build):
+    fig = build()
+    try:
+        found = labels_on_ticks(fig)
+    finally:
+        plt.close("all")
+    assert not found, f"{where}: axis labels over tick labels: {found}"
 
 
 def main(out):

@@ -1,11 +1,14 @@
-"""Drawing the planar 3-RRR robot: its legs and platform, its working modes, its
-constant-orientation workspaces, its type-2 singular curves, and its animation."""
+"""Drawing the planar 3-RRR robot: its legs and platform, its working modes, the assembly
+modes of one set of angles, its constant-orientation workspaces, its type-2 singular curves,
+and its animation."""
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from lib import parallel
 from lib.plotting.player import Animation
+from lib.plotting.style import READ_ON_PHONE_PX, for_phone
 
 LEG_COLOURS = ("tab:blue", "tab:orange", "tab:green")  # legs A, B, C
 PLATFORM_COLOUR = "0.55"
@@ -113,6 +116,53 @@ def parallel_modes_figure(robot, pose, *, title=None, figsize=(10.0, 5.4)):
         ax.set_xlabel("x [mm]")
     if title:
         fig.suptitle(title)
+    return fig, axes
+
+
+# the trimmed image is 0.2 in wider than the figure: a pixel more asked of the font keeps the
+# text at READ_ON_PHONE_PX on the phone
+@for_phone(px=READ_ON_PHONE_PX + 1)
+def assemblies_figure(robot, poses, theta, *, cols=2, figsize=None):
+    """The assembly modes ``poses`` (k, 3) of one set of actuated angles ``theta`` (3,) [rad]
+    (:meth:`lib.parallel.Planar3RRR.fk`), one panel each, titled with its number, its working
+    mode and its alpha; returns ``(fig, axes)``.
+
+    Two panels a row by default, in a figure narrow enough (4.4 in) that a phone's column
+    hardly shrinks it: its titles and ticks show at ``READ_ON_PHONE_PX`` or more there, as at
+    the laptop's column. Raises ``ValueError`` for no poses, poses not (k, 3), or ``cols``
+    under 1.
+    """
+    poses = np.asarray(poses, dtype=float)
+    if poses.ndim != 2 or poses.shape[1] != 3 or not len(poses):
+        raise ValueError(f"poses must be (k, 3) with k >= 1, got shape {poses.shape}")
+    if int(cols) < 1:
+        raise ValueError(f"cols must be 1 or more, got {cols!r}")
+    cols = min(int(cols), len(poses))
+    rows = -(-len(poses) // cols)
+    fig, axes = plt.subplots(
+        rows,
+        cols,
+        figsize=figsize or (2.2 * cols, 2.3 * rows),
+        sharex=True,
+        sharey=True,
+        layout="constrained",
+        squeeze=False,
+    )
+    for k, (ax, pose) in enumerate(zip(axes.flat, poses, strict=False), 1):
+        mode = robot.working_mode(pose, theta)
+        draw_parallel(ax, robot, pose, mode)
+        ax.set_title(
+            f"#{k}: mode {parallel.mode_label(mode)}\n"
+            + rf"$\alpha$ = {np.degrees(pose[2]):.1f}$^\circ$",
+            fontsize="medium",
+        )
+        ax.set(xlabel="", ylabel="", xlim=(-40, robot.R + 40), ylim=(-40, robot.R * 0.866 + 40))
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=2, steps=[1, 2, 2.5, 5, 10]))
+        ax.yaxis.set_major_locator(MaxNLocator(nbins=2, steps=[1, 2, 2.5, 5, 10]))
+    for ax in axes.flat[len(poses) :]:
+        ax.set_visible(False)
+    fig.supxlabel("x [mm]")
+    fig.supylabel("y [mm]")
     return fig, axes
 
 
