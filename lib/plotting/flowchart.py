@@ -22,8 +22,17 @@ CHAR, LINE, GAP, EXIT_GAP, LANE, LANE_STEP, MARGIN = 0.12, 0.23, 0.42, 0.55, 0.3
 POINT = 0.36  # how far a decision's pointed ends reach beyond its text, either side
 
 
+def _wrapped(text, chars):
+    """``text`` in lines of ``chars`` characters at most, a word longer than that kept whole."""
+    return textwrap.fill(text, chars, break_long_words=False)
+
+
 def _lines(text, chars):
-    return len(textwrap.wrap(text, chars))
+    return _wrapped(text, chars).count("\n") + 1
+
+
+def _longest_word(text):
+    return max((len(w) for w in text.split()), default=0)
 
 
 def _layout(steps, wrap, exit_wrap):
@@ -91,9 +100,7 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5, exit_wrap=None):
     artists = {"nodes": [], "texts": [], "arrows": []}
 
     def text(x, y, label, chars=wrap, **kw):
-        t = ax.text(
-            x, y, textwrap.fill(label, chars), ha="center", va="center", fontsize=fontsize, **kw
-        )
+        t = ax.text(x, y, _wrapped(label, chars), ha="center", va="center", fontsize=fontsize, **kw)
         artists["texts"].append(t)
 
     def arrow(xy_from, xy_to):
@@ -175,12 +182,17 @@ def flowchart(ax, steps, *, wrap=50, fontsize=8.5, exit_wrap=None):
 
 def _fitting_wraps(steps, widest):
     """The ``(wrap, exit_wrap)`` whose chart is at most ``widest`` data units wide and the
-    least high, an exit box taller than its decision counting twice its excess; the widest
-    boxes among equals, and the narrowest chart if none fits."""
+    least high, an exit box taller than its decision counting its excess too, no word broken
+    over two lines; the widest boxes among equals, and the narrowest chart if none fits."""
     best, narrowest = None, None
-    has_exits = any(isinstance(s.get("no"), str) for s in steps)
+    exits = [s["no"] for s in steps if isinstance(s.get("no"), str)]
+    words = max(_longest_word(s["text"]) for s in steps)  # no word is broken
+    exit_words = max([_longest_word(e) for e in exits], default=0)
     for wrap in range(50, 11, -1):
-        for exit_wrap in range(6, wrap + 1) if has_exits else [wrap * 26 // 50]:
+        between = wrap - int(np.ceil(2 * POINT / CHAR))
+        if words > between and wrap < 50:
+            break
+        for exit_wrap in range(max(6, exit_words), wrap + 1) if exits else [wrap * 26 // 50]:
             layout = _layout(steps, wrap, exit_wrap)
             span = np.ptp(layout["xlim"])
             if narrowest is None or span < narrowest[0]:
@@ -189,7 +201,7 @@ def _fitting_wraps(steps, widest):
                 continue
             pairs = zip(layout["exits"], layout["heights"], strict=True)
             excess = sum(max(0.0, e - h) for e, h in pairs if e is not None)
-            score = np.ptp(layout["ylim"]) + 2 * excess
+            score = np.ptp(layout["ylim"]) + excess
             if best is None or score < best[0] - 1e-9:
                 best = (score, (wrap, exit_wrap))
     return (best or narrowest)[1]
