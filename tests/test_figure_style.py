@@ -1,6 +1,9 @@
 """Every figure lib draws, drawn as the book's page shows it: no two texts overlap, every text
-is at least the size of the page's footnotes once the image is scaled to the column, and no
-legend covers the data it explains.
+is at least the size of the page's footnotes once the image is scaled to the column, no
+legend covers the data it explains, and no axis label lies on a tick label (3-D axes too, in
+the views the chapters ask for). The figures a reader must read on a phone (the chapters'
+flowcharts, read from their cells, and chapter 4's panels of modes) show their text at
+``READ_ON_PHONE_PX`` or more as a 390 px window draws them.
 
 The figures are built from several inputs each (seeded postures, poses, worlds), since their
 labels move with the data. ``python tests/test_figure_style.py DIR`` saves every case as the
@@ -563,6 +566,7 @@ FOR_PHONE = {
     "paths_figure",
     "the IK panel (widgets.ik_figure)",
     "assemblies_figure",
+    "parallel_modes_figure",
     "flowchart_figure",
 }
 
@@ -799,9 +803,14 @@ def test_generated_flowcharts_read_on_a_phone(seed):
     assert found >= READ_ON_PHONE_PX, f"text at {found:.1f} px on a phone"
 
 
+#: the multi-panel figures read on a phone (chapter 4's working and assembly modes)
+READ_ON_PHONE = {"assemblies_figure": assemblies, "parallel_modes_figure": parallel_modes}
+
+
 @pytest.mark.parametrize("seed", SEEDS)
-def test_the_assembly_modes_read_on_a_phone(seed):
-    fig = assemblies(seed)
+@pytest.mark.parametrize("case", sorted(READ_ON_PHONE))
+def test_the_panels_read_on_a_phone(case, seed):
+    fig = READ_ON_PHONE[case](seed)
     try:
         found = phone_text_px(fig)
     finally:

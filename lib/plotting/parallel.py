@@ -103,19 +103,36 @@ def draw_parallel(ax, robot, pose, mode=(0, 0, 0), *, labels=False, faded=False)
     return art
 
 
-def parallel_modes_figure(robot, pose, *, title=None, figsize=(10.0, 5.4)):
-    """The pose drawn in each of the eight working modes, one panel per mode (Fig 2.3)."""
-    fig, axes = plt.subplots(2, 4, figsize=figsize, sharex=True, sharey=True, layout="constrained")
-    for ax, mode in zip(axes.flat, parallel.MODES, strict=True):
+@for_phone(px=READ_ON_PHONE_PX + 1)
+def parallel_modes_figure(robot, pose, *, title=None, cols=2, figsize=None):
+    """The pose drawn in each of the eight working modes, one panel per mode (Fig 2.3): two
+    panels a row by default, in a figure narrow enough that a phone's column shows its text
+    at ``READ_ON_PHONE_PX`` or more (:func:`assemblies_figure`)."""
+    if int(cols) < 1:
+        raise ValueError(f"cols must be 1 or more, got {cols!r}")
+    cols = min(int(cols), len(parallel.MODES))
+    rows = -(-len(parallel.MODES) // cols)
+    fig, axes = plt.subplots(
+        rows,
+        cols,
+        figsize=figsize or (2.2 * cols, 1.85 * rows + 0.5),
+        sharex=True,
+        sharey=True,
+        layout="constrained",
+        squeeze=False,
+    )
+    for ax, mode in zip(axes.flat, parallel.MODES, strict=False):
         draw_parallel(ax, robot, pose, mode)
-        ax.set_title(f"mode {parallel.mode_label(mode)}")
-        ax.set(xlabel="", ylabel="")
-    for ax in axes[:, 0]:
-        ax.set_ylabel("y [mm]")
-    for ax in axes[1]:
-        ax.set_xlabel("x [mm]")
+        ax.set_title(f"mode {parallel.mode_label(mode)}", fontsize="medium")
+        ax.set(xlabel="", ylabel="")  # the panels share the limits that hold every elbow
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=2, steps=[1, 2, 2.5, 5, 10]))
+        ax.yaxis.set_major_locator(MaxNLocator(nbins=2, steps=[1, 2, 2.5, 5, 10]))
+    for ax in axes.flat[len(parallel.MODES) :]:
+        ax.set_visible(False)
+    fig.supxlabel("x [mm]")
+    fig.supylabel("y [mm]")
     if title:
-        fig.suptitle(title)
+        fig.suptitle(title, wrap=True)
     return fig, axes
 
 
@@ -156,7 +173,7 @@ def assemblies_figure(robot, poses, theta, *, cols=2, figsize=None):
             + rf"$\alpha$ = {np.degrees(pose[2]):.1f}$^\circ$",
             fontsize="medium",
         )
-        ax.set(xlabel="", ylabel="", xlim=(-40, robot.R + 40), ylim=(-40, robot.R * 0.866 + 40))
+        ax.set(xlabel="", ylabel="")  # the panels share the limits that hold every elbow
         ax.xaxis.set_major_locator(MaxNLocator(nbins=2, steps=[1, 2, 2.5, 5, 10]))
         ax.yaxis.set_major_locator(MaxNLocator(nbins=2, steps=[1, 2, 2.5, 5, 10]))
     for ax in axes.flat[len(poses) :]:
