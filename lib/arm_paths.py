@@ -85,9 +85,11 @@ class LineTrajectory:
     """A gripper path of straight segments and the joint motion that follows it.
 
     ``t`` (M,) [s], ``p`` (M, 3) and ``pd`` (M, 3) the gripper point and its velocity [m, m/s],
-    ``q``, ``qd``, ``qdd`` (M, 5) the joints (derivatives by finite differences), ``branch``
-    the IK slot used throughout (an index into :data:`lib.lynxmotion.IK_BRANCHES`), ``via``
-    the sample indices of the corners. The arrays are read-only.
+    ``q``, ``qd``, ``qdd`` (M, 5) the joints (derivatives by finite differences), ``branches``
+    (M,) the IK slot of each sample (an index into :data:`lib.lynxmotion.IK_BRANCHES`; it
+    changes only where the continuous solution passes from one slot to another, at the base
+    axis or where the two elbows meet), ``branch`` the slot of the first sample, ``via`` the
+    sample indices of the corners. The arrays are read-only.
     """
 
     t: np.ndarray
@@ -96,12 +98,78 @@ class LineTrajectory:
     q: np.ndarray
     qd: np.ndarray
     qdd: np.ndarray
-    branch: int
+    branches: np.ndarray
     via: np.ndarray
 
     def __post_init__(self):
-        for name in ("t", "p", "pd", "q", "qd", "qdd", "via"):
+        for name in ("t", "p", "pd", "q", "qd", "qdd", "branches", "via"):
             object.__setattr__(self, name, frozen(getattr(self, name)))
+
+    @property
+    def branch(self):
+        """The IK slot of the first sample (an index into :data:`lib.lynxmotion.IK_BRANCHES`)."""
+        return int(self.branches[0])
+
+
+def _samples(points, lengths, u, r, dt):
+    """The samples of the straight-line motion through ``points``: ``t`` (M,), ``p`` (M, 3),
+    ``pd`` (M, 3) and the corners' sample indices (K,)."""
+    t_all, p_all, pd_all, via = [], [], [], [0]
+    start = 0.0
+    for k, length in enumerate(lengths):  # a few segments; each is vectorised
+        prof = trajectory.blend_profile(length, u, r, dt=dt)
+        direction = (points[k + 1] - points[k]) / length
+        keep = slice(None) if k == len(lengths) - 1 else slice(0, -1)
+        t_all.append(prof.t[keep] + start)
+        p_all.append(points[k] + prof.q[keep] * direction)
+        pd_all.append(prof.qd[keep] * direction)
+        start += prof.t[-1]
+        via.append(via[-1] + len(prof.t) - 1)
+    return np.concatenate(t_all), np.concatenate(p_all), np.concatenate(pd_all), np.array(via)
+
+
+def _links(q, ok):
+    """(M - 1, 4) int bit masks: bit ``j`` of entry ``[k, i]`` is set when slot ``i`` of
+    sample ``k`` and slot ``j`` of sample ``k + 1`` both hold a solution and no joint changes
+    by more than :data:`MAX_JOINT_STEP` between them (one continuous solution)."""
+    filled = np.where(ok[..., None], q, 0.0)
+    step = np.abs(dh.wrap(filled[1:, None, :, :] - filled[:-1, :, None, :])).max(axis=-1)
+    joined = (step <= MAX_JOINT_STEP) & ok[:-1, :, None] & ok[1:, None, :]  # (M - 1, i, j)
+    return (joined * (1 << np.arange(4))).sum(axis=-1)
+
+
+def _follow(q, ok, usable, start=0b1111):
+    """A continuous path through the IK slots, every sample on a usable one.
+
+    ``q`` (M, 4, 5), ``ok`` and ``usable`` (M, 4) as :class:`lib.lynxmotion.IKSolutions`
+    gives them (``usable`` the slots allowed, within the limits say); ``start`` a bit mask of
+    the slots the first sample may take. Searches every path (a breadth-first sweep over the
+    four slots, so a path that changes slot is found as well as one that keeps it). Returns
+    ``(slots, None, end)``: the slot of each sample (M,), preferring to keep a slot, and
+    the bit mask of every slot of the last sample that some such path reaches; or
+    ``(None, k, 0)`` with ``k`` the first sample that no continuous path from the start
+    reaches.
+    """
+    links = _links(q, ok).tolist()
+    allowed = (usable * (1 << np.arange(4))).sum(axis=-1).tolist()
+    reach = [allowed[0] & start]
+    if not reach[0]:
+        return None, 0, 0
+    for k in range(1, len(allowed)):  # bounded by the samples, MAX_PATH_SAMPLES
+        mask, nxt = reach[-1], 0
+        for i in range(4):
+            if mask >> i & 1:
+                nxt |= links[k - 1][i]
+        nxt &= allowed[k]
+        if not nxt:
+            return None, k, 0
+        reach.append(nxt)
+    slots = [(reach[-1] & -reach[-1]).bit_length() - 1]  # the lowest slot at the end
+    for k in range(len(reach) - 1, 0, -1):
+        j = slots[-1]
+        before = [i for i in range(4) if reach[k - 1] >> i & 1 and links[k - 1][i] >> j & 1]
+        slots.append(j if j in before else before[0])
+    return np.array(slots[::-1]), None, reach[-1]
 
 
 def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME, branch=None):
@@ -109,8 +177,11 @@ def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME,
 
     Each segment follows :func:`lib.trajectory.blend_profile` (accelerate, cruise at ``u``,
     decelerate, with ``t1 = t2 / r``), so the gripper stops at every corner. The joints come
-    from :func:`lib.lynxmotion.ik_batch`, on one branch for the whole path, within the joint
-    limits.
+    from :func:`lib.lynxmotion.ik_batch`: one solution within the joint limits that varies
+    continuously along the whole path (no joint changing by more than
+    :data:`MAX_JOINT_STEP` between samples). Every such solution is looked for, including one
+    that passes from one IK slot to another (at the base axis the forward and back families
+    swap; where the arm stretches or folds fully the two elbows meet).
 
     Parameters
     ----------
@@ -125,8 +196,9 @@ def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME,
     dt : float
         Sample time [s].
     branch : int, optional
-        The IK slot to use (0 to 3, see :data:`lib.lynxmotion.IK_BRANCHES`); by default the
-        first one that works for the whole path.
+        The IK slot of the first sample (0 to 3, see :data:`lib.lynxmotion.IK_BRANCHES`); by
+        default any. Where several continuous solutions follow the path, the one that ends
+        in the lowest slot is taken, keeping its slot wherever it can.
 
     Returns
     -------
@@ -135,9 +207,10 @@ def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME,
     Raises
     ------
     NoBranchError
-        A ``ValueError``: no single branch reaches every sample within the joint limits
-        without a joint jumping by more than :data:`MAX_JOINT_STEP` between samples (the
-        message names the first sample where each branch fails).
+        A ``ValueError``: no continuous solution within the joint limits follows the path.
+        The message names the first sample that none reaches, its point and why: no solution
+        at all there, none within the limits, or only ones that no joint path from the
+        start joins without a jump.
     ValueError
         For bad arguments, or a path of more than :data:`MAX_PATH_SAMPLES` samples (the
         message names ``u``, or ``dt`` when the default one would do).
@@ -152,48 +225,36 @@ def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME,
     if branch is not None:
         branch = count(branch, "branch", minimum=0, maximum=len(lynxmotion.IK_BRANCHES) - 1)
     _check_samples(lengths, u, r, dt)
-    t_all, p_all, pd_all, via = [], [], [], [0]
-    start = 0.0
-    for k, length in enumerate(lengths):  # a few segments; each is vectorised
-        prof = trajectory.blend_profile(length, u, r, dt=dt)
-        direction = (points[k + 1] - points[k]) / length
-        keep = slice(None) if k == len(lengths) - 1 else slice(0, -1)
-        t_all.append(prof.t[keep] + start)
-        p_all.append(points[k] + prof.q[keep] * direction)
-        pd_all.append(prof.qd[keep] * direction)
-        start += prof.t[-1]
-        via.append(via[-1] + len(prof.t) - 1)
-    t, p, pd = np.concatenate(t_all), np.concatenate(p_all), np.concatenate(pd_all)
+    t, p, pd, via = _samples(points, lengths, u, r, dt)
     sol = lynxmotion.ik_batch(p, pitch, roll)
-    filled = np.where(sol.ok[..., None], sol.q, 0.0)
-    usable = sol.inside
-    steps = np.abs(dh.wrap(np.diff(filled, axis=0))).max(axis=-1)  # (M - 1, 4)
-    smooth = np.concatenate([np.ones((1, 4), bool), steps <= MAX_JOINT_STEP], axis=0)
-    good = usable & smooth
-    candidates = range(4) if branch is None else [branch]
-    for slot in candidates:
-        if good[:, slot].all():
-            q = sol.q[:, slot]
-            qd = np.gradient(q, t, axis=0)
-            qdd = np.gradient(qd, t, axis=0)
-            return LineTrajectory(
-                t=t, p=p, pd=pd, q=q, qd=qd, qdd=qdd, branch=slot, via=np.array(via)
-            )
-    reasons = []
-    for slot in candidates:
-        first = int(np.argmin(good[:, slot]))
-        why = (
-            "unreachable"
-            if not sol.ok[first, slot]
-            else "outside the joint limits"
-            if not usable[first, slot]
-            else "a joint jumps"
+    start = 0b1111 if branch is None else 1 << branch
+    slots, failed, _ = _follow(sol.q, sol.ok, sol.inside, start)
+    if slots is None:
+        raise NoBranchError(_refusal(sol, p, failed, branch))
+    q = sol.q[np.arange(len(t)), slots]
+    qd = np.gradient(q, t, axis=0)
+    qdd = np.gradient(qd, t, axis=0)
+    return LineTrajectory(t=t, p=p, pd=pd, q=q, qd=qd, qdd=qdd, branches=slots, via=via)
+
+
+def _refusal(sol, p, k, branch):
+    """The message of :class:`NoBranchError` for the first sample ``k`` that no continuous
+    solution within the limits reaches."""
+    where = f"at sample {k} of {len(p)}, p = {p[k].round(4)}"
+    head = "points: no continuous IK solution within the joint limits follows the path: "
+    if not sol.ok[k].any():
+        return head + f"no IK solution {where} (out of reach)"
+    if not sol.inside[k].any():
+        return head + f"every IK solution is outside the joint limits {where}"
+    if k == 0:  # only a chosen branch can fail at the start with a solution there
+        return head + (
+            f"the chosen branch {lynxmotion.IK_BRANCHES[branch]} holds no solution within the "
+            f"joint limits {where}"
         )
-        reasons.append(
-            f"{lynxmotion.IK_BRANCHES[slot]}: {why} at sample {first}, p = {p[first].round(4)}"
-        )
-    raise NoBranchError(
-        "points: no IK branch follows the whole straight-line path: " + "; ".join(reasons)
+    names = ", ".join(lynxmotion.IK_BRANCHES[j] for j in np.flatnonzero(sol.inside[k]))
+    return head + (
+        f"{where} only {names} is within the limits, and no joint path from the start "
+        f"reaches it without a joint jumping by more than MAX_JOINT_STEP = {MAX_JOINT_STEP} rad"
     )
 
 
@@ -228,7 +289,8 @@ def arm_clearance(q, spheres):
 class DetourPlan:
     """The answer of :func:`plan_around`.
 
-    ``status`` is :data:`CLEAR` (every segment kept the margin as it was), :data:`DETOURED`
+    ``status`` is :data:`CLEAR` (every segment kept the margin as it was, on some branch),
+    :data:`DETOURED`
     (some needed a detour corner) or :data:`NO_DETOUR` (a segment could not be cleared within
     ``max_lift``; then ``corners`` ends at that segment's start and ``blocked`` is its index).
     ``corners`` (K', 3) [m] is read-only; ``path`` the :class:`LineTrajectory` through them
@@ -259,6 +321,41 @@ def _detours(a, b, lift, steps):
     for k in range(1, steps + 1):
         for d in directions:
             yield [a, middle + k * lift * d, b]
+
+
+def _slot_clearance(q, ok, spheres):
+    """(M, 4) clearance of the arm on every IK slot of every sample (``-inf`` in an empty
+    slot)."""
+    filled = np.where(ok[..., None], q, 0.0).reshape(-1, lynxmotion.N_JOINTS)
+    gap = obstacles.link_clearance(lynxmotion.frames(filled)[..., :3, 3], spheres)
+    return np.where(ok, gap.reshape(ok.shape), -np.inf)
+
+
+def _clear_ends(points, pitch, roll, u, r, spheres, margin, start):
+    """The bit mask of the slots in which a continuous solution within the limits that keeps
+    ``margin`` along the straight-line motion through ``points`` can end, starting in one of
+    the slots of ``start``; 0 if none."""
+    lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    _, p, _, _ = _samples(points, lengths, u, r, trajectory.SAMPLE_TIME)
+    sol = lynxmotion.ik_batch(p, pitch, roll)
+    usable = sol.inside & (_slot_clearance(sol.q, sol.ok, spheres) >= margin)
+    return _follow(sol.q, sol.ok, usable, start)[2]
+
+
+def _line(points, pitch, roll, u, r, dt, start, spheres, margin):
+    """The :class:`LineTrajectory` through ``points`` whose solution keeps ``margin`` from
+    ``spheres`` (checked already), or ``None`` if there is none."""
+    lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    t, p, pd, via = _samples(points, lengths, u, r, dt)
+    sol = lynxmotion.ik_batch(p, pitch, roll)
+    usable = sol.inside & (_slot_clearance(sol.q, sol.ok, spheres) >= margin)
+    slots, _, _ = _follow(sol.q, sol.ok, usable, start)
+    if slots is None:
+        return None
+    q = sol.q[np.arange(len(t)), slots]
+    qd = np.gradient(q, t, axis=0)
+    qdd = np.gradient(qd, t, axis=0)
+    return LineTrajectory(t=t, p=p, pd=pd, q=q, qd=qd, qdd=qdd, branches=slots, via=via)
 
 
 def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lift=0.2, roll=0.0):
@@ -300,8 +397,10 @@ def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lif
 
     Notes
     -----
-    After the first segment every trial follows the IK branch the path already takes, so
-    that the joined path follows one branch; its clearance is checked again as a whole.
+    Every trial is tried on every IK branch: it counts when some continuous solution within
+    the limits keeps the margin along it, starting from a slot in which the path so far can
+    end (so the joined path is continuous at the corner), and it may pass from one slot to
+    another as :func:`line_trajectory` does. The joined path is that solution.
     """
     points, pitch, roll, u, r, _, lengths = _motion(
         points, pitch, roll, u, r, trajectory.SAMPLE_TIME
@@ -335,24 +434,23 @@ def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lif
             f"{1 + 4 * steps} trials a segment, more than the limit of "
             f"{MAX_WORK:.3g} (a larger u, or a larger lift, is needed)"
         )
-    corners, detoured, branch = [points[0]], False, None
+    corners, detoured, ends = [points[0]], False, 0b1111
     for index, (a, b) in enumerate(zip(points[:-1], points[1:], strict=True)):
         for trial in _detours(a, b, lift, steps):
-            try:  # after the first segment, the branch the path already follows
-                path = line_trajectory(trial, pitch, u=u, r=r, roll=roll, branch=branch)
-            except NoBranchError:  # the detour leaves the reachable or allowed space
-                continue
-            if arm_clearance(path.q, spheres).min() >= margin:
+            # every slot that the path so far can end in may start the trial, and the trial
+            # may pass from slot to slot: a corner counts as soon as any continuous solution
+            # within the limits keeps the margin along it
+            trial_ends = _clear_ends(np.array(trial), pitch, roll, u, r, spheres, margin, ends)
+            if trial_ends:
                 corners.extend(trial[1:])
                 detoured |= len(trial) > 2
-                branch = path.branch
+                ends = trial_ends
                 break
         else:
             return DetourPlan(NO_DETOUR, np.array(corners), None, blocked=index)
     corners = np.array(corners)
-    path = line_trajectory(corners, pitch, u=u, r=r, roll=roll, branch=branch)
-    clearance = arm_clearance(path.q, spheres)
-    if clearance.min() < margin:  # each segment kept it; the joined path must too
-        first = int(np.searchsorted(path.via, np.argmax(clearance < margin), side="right")) - 1
-        return DetourPlan(NO_DETOUR, corners[: first + 1], None, blocked=first)
+    # each segment's sweep started where the one before could end, so the joined path has a
+    # continuous solution that keeps the margin; this sweep finds it
+    path = _line(corners, pitch, roll, u, r, trajectory.SAMPLE_TIME, 0b1111, spheres, margin)
+    assert path is not None  # each segment's sweep found a start the one before can end in
     return DetourPlan(DETOURED if detoured else CLEAR, corners, path)

@@ -317,10 +317,13 @@ def _solve(p, q1_forward, psi, roll):
     )
     s3_abs = np.sqrt(s3_squared) / (2 * A3 * A4)
     s3_abs[edge] = 0.0
-    # "elbow up": the elbow above the straight line from shoulder to wrist, i.e. s3 * u < 0
-    # (when the wrist is straight above or below the shoulder, u = 0, up means s3 <= 0)
-    side = np.where(u < 0, 1.0, -1.0)
-    s3 = np.stack([side * s3_abs, -side * s3_abs], axis=2)  # (N, 2 families, 2 elbows)
+    # the elbow's label is the sign of s3 in joint space, "up" for s3 <= 0: a solution keeps
+    # it while the target moves, as long as the arm neither stretches nor folds fully
+    # (s3 = 0, where the two elbows meet). A label read off the picture instead (the elbow
+    # above the line from shoulder to wrist, s3 * u < 0) would change slot wherever the
+    # wrist crosses the vertical through the shoulder (u = 0) while the joints move on
+    # smoothly; for u > 0 the two labels agree.
+    s3 = np.stack([-s3_abs, s3_abs], axis=-1)  # (N, 2 families, 2 elbows)
     q3 = np.arctan2(s3, c3[..., None])
     toward_wrist = np.where(np.hypot(u, v) > AXIS_TOL, np.arctan2(v, u), 0.0)
     along = (r**2 + A3**2 - A4**2) / (2 * A3)  # = a3 + a4 c3, without its cancellation
@@ -406,9 +409,16 @@ def ik_batch(positions, pitch, roll=0.0):
         within :data:`LIMITS` while it does not, such as q4 = -pi, is given as that turn: the
         limits are closed intervals on the true angle), in the slots of :data:`IK_BRANCHES`:
         forward family (``q1 = atan2(p_y, p_x)``) elbow up, elbow down, then the back family
-        (``q1 + pi``, the arm reaching back over its base) elbow up, elbow down. "Elbow up"
-        means the elbow lies above the straight line from the shoulder to the wrist. A slot
-        with no solution is NaN.
+        (``q1 + pi``, the arm reaching back over its base) elbow up, elbow down. The elbow's
+        label is the sign of ``s3 = sin q3`` in joint space: "elbow up" is ``s3 <= 0``, the
+        elbow above the straight line from the shoulder to the wrist while the wrist lies in
+        front of the shoulder (``u > 0`` in the family's plane; behind it, ``u < 0``, the same
+        solution has its elbow below that line). A solution keeps its label while the target
+        moves, except where the elbows meet (the arm fully stretched or folded) or where the
+        gripper point crosses the base axis (there the forward and back families swap); so a
+        path that stays in one slot is continuous, and :func:`lib.arm_paths.line_trajectory`
+        also follows a continuous path through those two exceptions. A slot with no solution
+        is NaN.
     ok : ndarray of bool, shape (N, 4)
         Which slots hold a solution. At the edge of a family's reach the two elbows coincide
         and only the elbow-up slot is filled.

@@ -37,14 +37,14 @@ def test_line_trajectory_is_read_only_and_compares_by_identity():
 
 
 def test_line_trajectory_refuses_a_line_out_of_reach():
-    with pytest.raises(ValueError, match="no IK branch follows"):
+    with pytest.raises(ValueError, match=r"no IK solution at sample \d+ of \d+, p = .*of reach"):
         arm_paths.line_trajectory([[0.2, 0.0, 0.1], [0.45, 0.0, 0.1]], PITCH, u=0.1, r=3)
 
 
 def test_a_chosen_branch_is_used_or_refused_by_name():
     path = arm_paths.line_trajectory(VIA, PITCH, u=0.1, r=3, branch=0)
     assert path.branch == 0
-    with pytest.raises(ValueError, match="forward, elbow down: outside the joint limits"):
+    with pytest.raises(ValueError, match="chosen branch forward, elbow down holds no solution"):
         arm_paths.line_trajectory(VIA, PITCH, u=0.1, r=3, branch=1)
 
 
@@ -197,6 +197,131 @@ def test_a_path_with_too_many_samples_is_refused_by_its_speed():
 
 
 def test_no_branch_is_its_own_error():
-    with pytest.raises(arm_paths.NoBranchError, match="points: no IK branch follows"):
+    with pytest.raises(arm_paths.NoBranchError, match="points: no continuous IK solution"):
         arm_paths.line_trajectory([[0.5, 0.0, 0.1], [0.6, 0.0, 0.1]], PITCH, u=0.1, r=3)
     assert issubclass(arm_paths.NoBranchError, ValueError)
+
+
+# --- lines through u = 0 -------------------------------------------------------------------
+# A ground truth of its own: Newton's method on the four equations (gripper point, pitch),
+# continued from a generated posture along the line, step by step. Where it stays within the
+# limits (with a margin) and away from the postures where the elbows meet, one continuous
+# solution within the limits follows the line, and line_trajectory must follow it.
+
+
+def _residual(q, target, psi):
+    full = np.concatenate([q, np.zeros(q.shape[:-1] + (1,))], axis=-1)
+    pitch = q[..., 1] + q[..., 2] + q[..., 3] - psi
+    return np.concatenate([lynxmotion.position(full) - target, pitch[..., None]], axis=-1)
+
+
+def _newton(q, target, psi, iterations=3, h=1e-7):
+    for _ in range(iterations):
+        f = _residual(q, target, psi)
+        jacobian = ((_residual(q + h * np.eye(4), target, psi) - f) / h).T
+        q = q - np.linalg.solve(jacobian, f)
+    return q, np.abs(_residual(q, target, psi)).max()
+
+
+def _continued(q0, a, b, psi, n=61):
+    """q1..q4 at n evenly spaced points of a -> b, continued from q0 at the middle one."""
+    s = np.linspace(0.0, 1.0, n)
+    middle = n // 2
+    out, worst = np.empty((n, 4)), 0.0
+    out[middle] = q0
+    for order in (range(middle + 1, n), range(middle - 1, -1, -1)):
+        q = q0
+        for k in order:
+            q, residual = _newton(q, a + s[k] * (b - a), psi)
+            worst = max(worst, residual)
+            out[k] = q
+    return out, worst
+
+
+def _lines_through_u0(seed, per_sign=10, max_draws=2000):
+    """Generated straight lines whose continuous solution crosses u = 0 (the wrist passing
+    the vertical through the shoulder): ``(a, b, psi, Q)`` with Q the continued joints, half
+    of them with the elbow's s3 > 0, half with s3 < 0. With a3 = a4, u = 0 within the limits
+    means q3 = pi - 2 q2 with q2 in [67.5, 157.5] deg, so s3 > 0 for q2 < 90 deg."""
+    rng = np.random.default_rng(seed)
+    lo, hi = lynxmotion.LIMITS[:4, 0], lynxmotion.LIMITS[:4, 1]
+    found = {1: [], -1: []}
+    for _ in range(max_draws):  # bounded; the test asserts that enough were found
+        if min(len(v) for v in found.values()) >= per_sign:
+            break
+        sign = 1 if len(found[1]) <= len(found[-1]) else -1
+        q1 = rng.uniform(*np.radians([-85.0, 85.0]))
+        q2 = rng.uniform(*np.radians([68.0, 89.5] if sign > 0 else [90.5, 157.0]))
+        q3 = np.pi - 2 * q2
+        q4 = wrap(rng.uniform(-np.pi, np.pi) - q2 - q3)
+        q4 = q4 - 2 * np.pi if q4 > 0 else q4
+        q0 = np.array([q1, q2, q3, q4])
+        if not np.all((q0 > lo + 0.02) & (q0 < hi - 0.02)):
+            continue
+        psi = q2 + q3 + q4
+        p0 = lynxmotion.position(np.append(q0, 0.0))
+        direction = rng.normal(size=3)
+        direction /= np.linalg.norm(direction)
+        half = rng.uniform(0.005, 0.03)
+        a, b = p0 - half * direction, p0 + half * direction
+        Q, residual = _continued(q0, a, b, psi)
+        u = 0.1 * np.cos(Q[:, 1]) + 0.1 * np.cos(Q[:, 1] + Q[:, 2])
+        if (
+            residual < 1e-12
+            and np.all((Q > lo + 1e-3) & (Q < hi - 1e-3))
+            and np.abs(np.diff(Q, axis=0)).max() < 0.02
+            and np.abs(np.sin(Q[:, 2])).min() > 0.05
+            and u.min() < 0 < u.max()
+        ):
+            found[sign].append((a, b, psi, Q))
+    return found
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_every_line_through_u0_that_one_solution_follows_is_followed(seed):
+    found = _lines_through_u0(seed)
+    assert min(len(v) for v in found.values()) == 10
+    pitches = np.degrees([psi for lines in found.values() for _, _, psi, _ in lines])
+    # at u = 0 the limits allow pitches from -157.5 to 112.5 deg: the family spans most
+    assert pitches.min() < -100
+    assert pitches.max() > 60
+    for sign, lines in found.items():
+        for a, b, psi, Q in lines:
+            assert np.all(np.sign(np.sin(Q[:, 2])) == sign)  # one elbow while u changes sign
+            sol = lynxmotion.ik_batch(a + np.linspace(0, 1, len(Q))[:, None] * (b - a), psi)
+            match = np.abs(wrap(sol.q[:, :, :4] - Q[:, None, :])).max(axis=-1) < 1e-9
+            assert match.all(axis=0).sum() == 1  # one slot holds it at every point
+            path = arm_paths.line_trajectory([a, b], psi, u=0.1, r=3)
+            assert_allclose(lynxmotion.position(path.q), path.p, atol=1e-12)
+            assert_allclose(lynxmotion.pitch(path.q), psi, atol=1e-12)
+            assert lynxmotion.within_limits(path.q).all()
+            assert np.abs(wrap(np.diff(path.q, axis=0))).max() <= arm_paths.MAX_JOINT_STEP
+
+
+def test_the_line_of_the_old_exercise_is_followed_by_its_one_solution():
+    # exactly one solution is within the limits at every point (counted on 1001 samples), and
+    # it is continuous: q3 < 0 throughout
+    a, b, psi = np.array([0.06, 0.02, 0.33]), np.array([0.06, 0.12, 0.27]), np.radians(-45)
+    sol = lynxmotion.ik_batch(a + np.linspace(0, 1, 1001)[:, None] * (b - a), psi)
+    assert (sol.counts_inside == 1).all()
+    path = arm_paths.line_trajectory([a, b], psi, u=0.1, r=3)
+    assert (path.branches == 0).all()
+    assert (path.q[:, 2] < 0).all()
+    assert np.abs(wrap(np.diff(path.q, axis=0))).max() < np.radians(1.0)
+
+
+@pytest.mark.parametrize("pitch_deg", [-60.0, -30.0, 0.0])
+def test_a_line_through_the_base_axis_is_followed_from_the_back_slot_into_the_forward_one(
+    pitch_deg,
+):
+    # along the x axis through the base axis the waist can stay at q1 = 0 (within its
+    # limits): behind the axis that solution is in a back slot (q1 = atan2 + pi), in front
+    # in a forward one; the joints themselves move on smoothly
+    path = arm_paths.line_trajectory(
+        [[-0.03, 0.0, 0.3], [0.03, 0.0, 0.3]], np.radians(pitch_deg), u=0.1, r=3
+    )
+    assert_allclose(path.q[:, 0], 0.0, atol=1e-12)
+    assert path.branches[0] in (2, 3)
+    assert path.branches[-1] in (0, 1)
+    assert np.abs(wrap(np.diff(path.q, axis=0))).max() <= arm_paths.MAX_JOINT_STEP
+    assert_allclose(lynxmotion.position(path.q), path.p, atol=1e-12)

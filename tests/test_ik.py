@@ -112,14 +112,20 @@ def test_slots_follow_the_documented_order():
     forward, back = sol.q[0, :2], sol.q[0, 2:]
     assert_allclose(forward[:, 0], q[0])
     assert_allclose(back[:, 0], wrap(q[0] + np.pi))
-    # elbow up: the elbow is higher than the straight line from shoulder to wrist
+    # elbow up is sin q3 <= 0; the elbow is then higher than the straight line from shoulder
+    # to wrist where the wrist lies in front of the shoulder (u > 0 along the arm's facing),
+    # lower where it lies behind (u < 0)
     for pair in (forward, back):
+        assert np.sin(pair[0, 2]) < 0 < np.sin(pair[1, 2])
         F = lynxmotion.frames(pair)
         shoulder, elbow, wrist = F[:, 2, :3, 3], F[:, 3, :3, 3], F[:, 4, :3, 3]
         t = np.sum((elbow - shoulder) * (wrist - shoulder), 1) / np.sum((wrist - shoulder) ** 2, 1)
         line_height = shoulder[:, 2] + t * (wrist[:, 2] - shoulder[:, 2])
-        assert elbow[0, 2] > line_height[0]
-        assert elbow[1, 2] < line_height[1]
+        facing = np.stack([np.cos(pair[:, 0]), np.sin(pair[:, 0])], axis=1)
+        u = np.sum((wrist - shoulder)[:, :2] * facing, axis=1)
+        assert abs(u[0]) > 1e-3
+        assert np.sign(elbow[0, 2] - line_height[0]) == np.sign(u[0])
+        assert np.sign(elbow[1, 2] - line_height[1]) == -np.sign(u[1])
     assert lynxmotion.IK_BRANCHES[0] == "forward, elbow up"
 
 

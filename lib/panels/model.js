@@ -75,7 +75,8 @@ function bookModel(DATA) {
     const s3sq = Math.max(longest - r, 0) * (longest + r) * Math.max(r - shortest, 0)
       * (r + shortest);
     const s3abs = edge ? 0 : Math.sqrt(s3sq) / (2 * A3 * A4);
-    const side = u < 0 ? 1 : -1;
+    // the elbow's label is the sign of s3 in joint space, "up" for s3 <= 0 (as lib's _solve)
+    const side = -1;
     const toward = Math.hypot(u, v) > ARM.axisTol ? Math.atan2(v, u) : 0;
     const along = (r * r + A3 * A3 - A4 * A4) / (2 * A3);
     [side * s3abs, -side * s3abs].forEach((s3, elbow) => {
