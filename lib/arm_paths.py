@@ -147,8 +147,9 @@ def _follow(q, ok, usable, start=0b1111):
     four slots, so a path that changes slot is found as well as one that keeps it). Returns
     ``(slots, None, end)``: the slot of each sample (M,), preferring to keep a slot, and
     the bit mask of every slot of the last sample that some such path reaches; or
-    ``(None, k, 0)`` with ``k`` the first sample that no continuous path from the start
-    reaches.
+    ``(None, k, before)`` with ``k`` the first sample that no continuous path from the
+    start reaches and ``before`` the bit mask of the slots reached at sample ``k - 1`` (0 for
+    ``k = 0``).
     """
     links = _links(q, ok).tolist()
     allowed = (usable * (1 << np.arange(4))).sum(axis=-1).tolist()
@@ -162,7 +163,7 @@ def _follow(q, ok, usable, start=0b1111):
                 nxt |= links[k - 1][i]
         nxt &= allowed[k]
         if not nxt:
-            return None, k, 0
+            return None, k, mask
         reach.append(nxt)
     slots = [(reach[-1] & -reach[-1]).bit_length() - 1]  # the lowest slot at the end
     for k in range(len(reach) - 1, 0, -1):
@@ -228,18 +229,18 @@ def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME,
     t, p, pd, via = _samples(points, lengths, u, r, dt)
     sol = lynxmotion.ik_batch(p, pitch, roll)
     start = 0b1111 if branch is None else 1 << branch
-    slots, failed, _ = _follow(sol.q, sol.ok, sol.inside, start)
+    slots, failed, before = _follow(sol.q, sol.ok, sol.inside, start)
     if slots is None:
-        raise NoBranchError(_refusal(sol, p, failed, branch))
+        raise NoBranchError(_refusal(sol, p, failed, before, branch))
     q = sol.q[np.arange(len(t)), slots]
     qd = np.gradient(q, t, axis=0)
     qdd = np.gradient(qd, t, axis=0)
     return LineTrajectory(t=t, p=p, pd=pd, q=q, qd=qd, qdd=qdd, branches=slots, via=via)
 
 
-def _refusal(sol, p, k, branch):
+def _refusal(sol, p, k, before, branch):
     """The message of :class:`NoBranchError` for the first sample ``k`` that no continuous
-    solution within the limits reaches."""
+    solution within the limits reaches (``before``: the slots reached at ``k - 1``)."""
     where = f"at sample {k} of {len(p)}, p = {p[k].round(4)}"
     head = "points: no continuous IK solution within the joint limits follows the path: "
     if not sol.ok[k].any():
@@ -251,10 +252,25 @@ def _refusal(sol, p, k, branch):
             f"the chosen branch {lynxmotion.IK_BRANCHES[branch]} holds no solution within the "
             f"joint limits {where}"
         )
+    links = _links(sol.q[k - 1 : k + 1], sol.ok[k - 1 : k + 1])[0]
+    followed = sorted(
+        {j for i in range(4) if before >> i & 1 for j in range(4) if links[i] >> j & 1}
+    )
+    lo, hi = lynxmotion.LIMITS[:, 0], lynxmotion.LIMITS[:, 1]
+    parts = []
+    for j in followed:
+        q = sol.q[k, j]
+        bad = [
+            f"q{i + 1} = {q[i]:.4f} rad beyond its range [{lo[i]:.4f}, {hi[i]:.4f}]"
+            for i in np.flatnonzero((q < lo - 1e-12) | (q > hi + 1e-12))
+        ]
+        parts.append(f"{lynxmotion.IK_BRANCHES[j]} leaves the limits ({', '.join(bad)})")
+    left = "; ".join(parts) if parts else "every solution followed so far jumps there"
     names = ", ".join(lynxmotion.IK_BRANCHES[j] for j in np.flatnonzero(sol.inside[k]))
     return head + (
-        f"{where} only {names} is within the limits, and no joint path from the start "
-        f"reaches it without a joint jumping by more than MAX_JOINT_STEP = {MAX_JOINT_STEP} rad"
+        f"{where} the solution followed from the start: {left}; within the limits is only "
+        f"{names}, which no joint path from the start reaches without a joint jumping by "
+        f"more than MAX_JOINT_STEP = {MAX_JOINT_STEP} rad"
     )
 
 
@@ -339,7 +355,8 @@ def _clear_ends(points, pitch, roll, u, r, spheres, margin, start):
     _, p, _, _ = _samples(points, lengths, u, r, trajectory.SAMPLE_TIME)
     sol = lynxmotion.ik_batch(p, pitch, roll)
     usable = sol.inside & (_slot_clearance(sol.q, sol.ok, spheres) >= margin)
-    return _follow(sol.q, sol.ok, usable, start)[2]
+    slots, _, ends = _follow(sol.q, sol.ok, usable, start)
+    return 0 if slots is None else ends
 
 
 def _line(points, pitch, roll, u, r, dt, start, spheres, margin):

@@ -325,3 +325,44 @@ def test_a_line_through_the_base_axis_is_followed_from_the_back_slot_into_the_fo
     assert path.branches[-1] in (0, 1)
     assert np.abs(wrap(np.diff(path.q, axis=0))).max() <= arm_paths.MAX_JOINT_STEP
     assert_allclose(lynxmotion.position(path.q), path.p, atol=1e-12)
+
+
+def test_a_line_that_passes_behind_the_base_axis_cannot_be_followed_and_is_refused_where():
+    # (-0.05, 0.06, 0.3) -> (0.05, 0.06, 0.3) at pitch -30 deg. Any solution's waist angle is
+    # theta(s) + n pi, theta = atan2(y, x) the gripper point's direction, which goes from 129.8
+    # to 50.2 deg while the point stays 0.06 m off the base axis; along a continuous joint
+    # path n is fixed, and q1 = theta lies within [-90, 90] deg only for x >= 0, q1 =
+    # theta - 180 deg only for x <= 0. So no continuous solution within the limits exists,
+    # though every point of the line has one.
+    a, b, psi = np.array([-0.05, 0.06, 0.3]), np.array([0.05, 0.06, 0.3]), np.radians(-30)
+    s = np.linspace(0, 1, 1001)
+    theta = np.degrees(np.arctan2(0.06, a[0] + s * (b[0] - a[0])))
+    assert np.all((theta > 50) & (theta < 130))
+    for n in (0, -1):
+        within = (theta + 180 * n >= -90) & (theta + 180 * n <= 90)
+        assert within.any()
+        assert not within.all()
+    sol = lynxmotion.ik_batch(a + s[:, None] * (b - a), psi)
+    assert sol.inside.any(axis=1).all()
+    with pytest.raises(
+        arm_paths.NoBranchError,
+        match=r"at sample 67 of 135, p = \[0\.0003 0\.06 +0\.3 +\] the solution followed "
+        r"from the start: back, elbow up leaves the limits \(q1 = -1\.57\d\d rad beyond",
+    ):
+        arm_paths.line_trajectory([a, b], psi, u=0.1, r=3)
+
+
+def test_plan_around_tries_the_segment_on_every_branch_before_a_detour():
+    # a sphere on the elbow of the elbow-up posture, halfway along: elbow up runs into it,
+    # elbow down (within the limits too) keeps 3.5 cm; the segment as it is clears
+    a, b, psi = [0.07, 0.163, 0.339], [0.081, 0.125, 0.34], np.radians(-44)
+    sphere = [obstacles.Sphere((0.01, 0.019, 0.198), 0.01)]
+    up = arm_paths.line_trajectory([a, b], psi, u=0.1, r=3, branch=0)
+    down = arm_paths.line_trajectory([a, b], psi, u=0.1, r=3, branch=1)
+    assert arm_paths.arm_clearance(up.q, sphere).min() < 0
+    assert arm_paths.arm_clearance(down.q, sphere).min() > 0.03
+    plan = arm_paths.plan_around([a, b], sphere, psi, u=0.1, r=3, margin=0.005)
+    assert plan.status == arm_paths.CLEAR
+    assert_allclose(plan.corners, [a, b])
+    assert (plan.path.branches == 1).all()
+    assert arm_paths.arm_clearance(plan.path.q, sphere).min() >= 0.005
