@@ -41,6 +41,13 @@ class NoBranchError(ValueError):
     """No single IK branch follows the whole straight-line path (:func:`line_trajectory`)."""
 
 
+def _arm(arm):
+    """``arm`` if it is a :class:`lib.lynxmotion.Arm`; ``TypeError`` naming it otherwise."""
+    if not isinstance(arm, lynxmotion.Arm):
+        raise TypeError(f"arm must be a lib.lynxmotion.Arm, got {type(arm).__name__}")
+    return arm
+
+
 def _motion(points, pitch, roll, u, r, dt):
     """The checks of every straight-line motion, before anything is computed: the corners
     (K, 3) with K >= 2 and distinct neighbours, pitch, roll, the blend's ``u`` and ``r``,
@@ -173,7 +180,9 @@ def _follow(q, ok, usable, start=0b1111):
     return np.array(slots[::-1]), None, reach[-1]
 
 
-def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME, branch=None):
+def line_trajectory(
+    points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME, branch=None, arm=lynxmotion.AL5B
+):
     """Move the gripper along straight lines through ``points`` at constant pitch.
 
     Each segment follows :func:`lib.trajectory.blend_profile` (accelerate, cruise at ``u``,
@@ -196,6 +205,8 @@ def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME,
         Constant q5 [rad].
     dt : float
         Sample time [s].
+    arm : lib.lynxmotion.Arm
+        The arm (by default the AL5B).
     branch : int, optional
         The IK slot of the first sample (0 to 3, see :data:`lib.lynxmotion.IK_BRANCHES`); by
         default any. Where several continuous solutions follow the path, the one that ends
@@ -222,23 +233,24 @@ def line_trajectory(points, pitch, *, u, r, roll=0.0, dt=trajectory.SAMPLE_TIME,
     >>> lynxmotion.IK_BRANCHES[path.branch], round(float(path.t[-1]), 3)
     ('forward, elbow up', 2.667)
     """
+    arm = _arm(arm)
     points, pitch, roll, u, r, dt, lengths = _motion(points, pitch, roll, u, r, dt)
     if branch is not None:
         branch = count(branch, "branch", minimum=0, maximum=len(lynxmotion.IK_BRANCHES) - 1)
     _check_samples(lengths, u, r, dt)
     t, p, pd, via = _samples(points, lengths, u, r, dt)
-    sol = lynxmotion.ik_batch(p, pitch, roll)
+    sol = arm.ik(p, pitch, roll)
     start = 0b1111 if branch is None else 1 << branch
     slots, failed, before = _follow(sol.q, sol.ok, sol.inside, start)
     if slots is None:
-        raise NoBranchError(_refusal(sol, p, failed, before, branch))
+        raise NoBranchError(_refusal(sol, p, failed, before, branch, arm))
     q = sol.q[np.arange(len(t)), slots]
     qd = np.gradient(q, t, axis=0)
     qdd = np.gradient(qd, t, axis=0)
     return LineTrajectory(t=t, p=p, pd=pd, q=q, qd=qd, qdd=qdd, branches=slots, via=via)
 
 
-def _refusal(sol, p, k, before, branch):
+def _refusal(sol, p, k, before, branch, arm):
     """The message of :class:`NoBranchError` for the first sample ``k`` that no continuous
     solution within the limits reaches (``before``: the slots reached at ``k - 1``)."""
     where = f"at sample {k} of {len(p)}, p = {p[k].round(4)}"
@@ -256,7 +268,7 @@ def _refusal(sol, p, k, before, branch):
     followed = sorted(
         {j for i in range(4) if before >> i & 1 for j in range(4) if links[i] >> j & 1}
     )
-    lo, hi = lynxmotion.LIMITS[:, 0], lynxmotion.LIMITS[:, 1]
+    lo, hi = arm.limits[:, 0], arm.limits[:, 1]
     parts = []
     for j in followed:
         q = sol.q[k, j]
@@ -274,7 +286,7 @@ def _refusal(sol, p, k, before, branch):
     )
 
 
-def arm_clearance(q, spheres):
+def arm_clearance(q, spheres, *, arm=lynxmotion.AL5B):
     """Clearance of the whole AL5B from spheres, for every joint vector.
 
     Parameters
@@ -282,6 +294,8 @@ def arm_clearance(q, spheres):
     q : array_like, shape (M, 5)
         Joint vectors [rad].
     spheres : sequence of lib.obstacles.Sphere
+    arm : lib.lynxmotion.Arm
+        The arm (by default the AL5B).
 
     Returns
     -------
@@ -297,8 +311,9 @@ def arm_clearance(q, spheres):
     >>> arm_clearance(upright, [obstacles.Sphere((0.15, 0.0, 0.2), 0.05)]).round(12).tolist()
     [0.1]
     """
+    arm = _arm(arm)
     q = finite_array(q, "q", shape=("M", lynxmotion.N_JOINTS))
-    return obstacles.link_clearance(lynxmotion.frames(q)[..., :3, 3], spheres)
+    return obstacles.link_clearance(arm.frames(q)[..., :3, 3], spheres)
 
 
 @dataclass(frozen=True, eq=False)
@@ -339,33 +354,33 @@ def _detours(a, b, lift, steps):
             yield [a, middle + k * lift * d, b]
 
 
-def _slot_clearance(q, ok, spheres):
+def _slot_clearance(q, ok, spheres, arm):
     """(M, 4) clearance of the arm on every IK slot of every sample (``-inf`` in an empty
     slot)."""
     filled = np.where(ok[..., None], q, 0.0).reshape(-1, lynxmotion.N_JOINTS)
-    gap = obstacles.link_clearance(lynxmotion.frames(filled)[..., :3, 3], spheres)
+    gap = obstacles.link_clearance(arm.frames(filled)[..., :3, 3], spheres)
     return np.where(ok, gap.reshape(ok.shape), -np.inf)
 
 
-def _clear_ends(points, pitch, roll, u, r, spheres, margin, start):
+def _clear_ends(points, pitch, roll, u, r, spheres, margin, start, arm):
     """The bit mask of the slots in which a continuous solution within the limits that keeps
     ``margin`` along the straight-line motion through ``points`` can end, starting in one of
     the slots of ``start``; 0 if none."""
     lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
     _, p, _, _ = _samples(points, lengths, u, r, trajectory.SAMPLE_TIME)
-    sol = lynxmotion.ik_batch(p, pitch, roll)
-    usable = sol.inside & (_slot_clearance(sol.q, sol.ok, spheres) >= margin)
+    sol = arm.ik(p, pitch, roll)
+    usable = sol.inside & (_slot_clearance(sol.q, sol.ok, spheres, arm) >= margin)
     slots, _, ends = _follow(sol.q, sol.ok, usable, start)
     return 0 if slots is None else ends
 
 
-def _line(points, pitch, roll, u, r, dt, start, spheres, margin):
+def _line(points, pitch, roll, u, r, dt, start, spheres, margin, arm):
     """The :class:`LineTrajectory` through ``points`` whose solution keeps ``margin`` from
     ``spheres`` (checked already), or ``None`` if there is none."""
     lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
     t, p, pd, via = _samples(points, lengths, u, r, dt)
-    sol = lynxmotion.ik_batch(p, pitch, roll)
-    usable = sol.inside & (_slot_clearance(sol.q, sol.ok, spheres) >= margin)
+    sol = arm.ik(p, pitch, roll)
+    usable = sol.inside & (_slot_clearance(sol.q, sol.ok, spheres, arm) >= margin)
     slots, _, _ = _follow(sol.q, sol.ok, usable, start)
     if slots is None:
         return None
@@ -375,7 +390,19 @@ def _line(points, pitch, roll, u, r, dt, start, spheres, margin):
     return LineTrajectory(t=t, p=p, pd=pd, q=q, qd=qd, qdd=qdd, branches=slots, via=via)
 
 
-def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lift=0.2, roll=0.0):
+def plan_around(
+    points,
+    spheres,
+    pitch,
+    *,
+    u,
+    r,
+    margin=0.01,
+    lift=0.01,
+    max_lift=0.2,
+    roll=0.0,
+    arm=lynxmotion.AL5B,
+):
     """Corner points for a straight-line path whose whole arm keeps ``margin`` from the spheres.
 
     Each segment between consecutive ``points`` is tried as it is; while the arm's clearance
@@ -398,6 +425,8 @@ def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lif
         Clearance to keep [m], at least 0.
     lift, max_lift : float
         Step and largest offset of a detour corner [m], positive.
+    arm : lib.lynxmotion.Arm
+        The arm (by default the AL5B).
 
     Returns
     -------
@@ -419,6 +448,7 @@ def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lif
     end (so the joined path is continuous at the corner), and it may pass from one slot to
     another as :func:`line_trajectory` does. The joined path is that solution.
     """
+    arm = _arm(arm)
     points, pitch, roll, u, r, _, lengths = _motion(
         points, pitch, roll, u, r, trajectory.SAMPLE_TIME
     )
@@ -457,7 +487,9 @@ def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lif
             # every slot that the path so far can end in may start the trial, and the trial
             # may pass from slot to slot: a corner counts as soon as any continuous solution
             # within the limits keeps the margin along it
-            trial_ends = _clear_ends(np.array(trial), pitch, roll, u, r, spheres, margin, ends)
+            trial_ends = _clear_ends(
+                np.array(trial), pitch, roll, u, r, spheres, margin, ends, arm
+            )
             if trial_ends:
                 corners.extend(trial[1:])
                 detoured |= len(trial) > 2
@@ -468,6 +500,8 @@ def plan_around(points, spheres, pitch, *, u, r, margin=0.01, lift=0.01, max_lif
     corners = np.array(corners)
     # each segment's sweep started where the one before could end, so the joined path has a
     # continuous solution that keeps the margin; this sweep finds it
-    path = _line(corners, pitch, roll, u, r, trajectory.SAMPLE_TIME, 0b1111, spheres, margin)
+    path = _line(
+        corners, pitch, roll, u, r, trajectory.SAMPLE_TIME, 0b1111, spheres, margin, arm
+    )
     assert path is not None  # each segment's sweep found a start the one before can end in
     return DetourPlan(DETOURED if detoured else CLEAR, corners, path)

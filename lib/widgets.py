@@ -34,7 +34,7 @@ import numpy as np
 import shapely
 
 from lib import bug, lynxmotion, parallel, plotting, trajectory
-from lib._checks import choice, point
+from lib._checks import choice, finite_array, point
 
 # room for the description on the left and the value read out on the right
 SLIDER_STYLE = {"description_width": "90px"}
@@ -355,12 +355,81 @@ def pitches_within_limits(position, pitches_deg):
     return runs
 
 
-def ik_lines(explained, runs):
-    """The lines the IK panel writes on its picture: lib's explanation
-    (:attr:`lib.lynxmotion.IKExplanation.lines`) and, when no solution is within the joint
-    limits, the slider's pitches that have one (``runs``, from :func:`pitches_within_limits`).
+def format_arcs(arcs):
+    """Arcs of pitch (m, 2) [rad] as text in whole degrees: ``"-120 to 30 deg"``, arcs
+    through 180 deg written with their end turned back (``"150 to -150 deg via 180"``).
+
+    ``arcs`` are as :func:`lib.lynxmotion.merge_arcs` returns them: ``start`` in [-pi, pi],
+    each arc running forward by at most a whole turn; anything else raises ``ValueError``
+    (a NaN or inf too).
+
+    >>> format_arcs(np.radians([[-120.0, 30.0]]))
+    '-120 to 30 deg'
     """
-    lines = list(explained.lines)
+    arcs = finite_array(arcs, "arcs", last=2)
+    if arcs.ndim != 2:
+        raise ValueError(f"arcs must have shape (k, 2), got shape {arcs.shape}")
+    length = arcs[:, 1] - arcs[:, 0]
+    if np.any(length < 0) or np.any(length > 2 * np.pi + 1e-9):
+        raise ValueError(
+            "arcs must each run forward by at most a whole turn (0 <= end - start <= 2 pi)"
+        )
+    if np.any(np.abs(arcs[:, 0]) > np.pi + 1e-9):
+        raise ValueError("arcs must start within [-pi, pi] (as merge_arcs gives them)")
+    if len(arcs) == 1 and arcs[0, 1] - arcs[0, 0] >= 2 * np.pi - 1e-12:
+        return "every pitch"
+    parts = []
+    for s, e in np.degrees(arcs):
+        if e > 180:
+            parts.append(f"{s:.0f} to {e - 360:.0f} deg via 180")
+        else:
+            parts.append(f"{s:.0f} to {e:.0f} deg")
+    return "; ".join(parts) if parts else "no pitch"
+
+
+def ik_explanation_lines(explained):
+    """The explanation of :func:`lib.lynxmotion.ik_explain` in short lines of text (degrees
+    and metres), for the IK panel's figure: nothing when a solution is within the limits."""
+    deg = np.degrees
+    if explained.reason == lynxmotion.IKReason.REACH:
+        far = " and ".join(
+            f"{d:.3f} m ({name})"
+            for d, name in zip(explained.wrist_distance, lynxmotion.FAMILIES, strict=True)
+        )
+        lo, hi = explained.reach
+        span = f"{hi:.3f} m" if lo == 0 else f"{lo:.3f} to {hi:.3f} m"
+        out = [
+            f"out of reach: wrist centre {far} from the shoulder;",
+            f"the links reach {span}",
+        ]
+        if np.isnan(explained.nearest_pitch):
+            out.append("no pitch reaches this point")
+        else:
+            out.append(
+                f"nearest pitch that reaches it: {deg(explained.nearest_pitch):.0f} deg"
+                f" (of {format_arcs(explained.arcs)})"
+            )
+        return out
+    if explained.reason == lynxmotion.IKReason.LIMITS:
+        limits = explained.limits
+        out = ["every solution breaks a joint limit:"]
+        for branch, q, bad in zip(explained.branches, explained.q, explained.outside, strict=True):
+            joints = ", ".join(
+                f"q{j + 1} = {deg(q[j]):.0f} deg (range {deg(limits[j, 0]):.0f}"
+                f" to {deg(limits[j, 1]):.0f})"
+                for j in np.flatnonzero(bad)
+            )
+            out.append(f"{branch}: {joints}")
+        return out
+    return []
+
+
+def ik_lines(explained, runs):
+    """The lines the IK panel writes on its picture: the explanation
+    (:func:`ik_explanation_lines`) and, when no solution is within the joint limits, the
+    slider's pitches that have one (``runs``, from :func:`pitches_within_limits`).
+    """
+    lines = ik_explanation_lines(explained)
     if explained.reason != "reached":
         where = "; ".join(f"{a:.0f}" if a == b else f"{a:.0f} to {b:.0f}" for a, b in runs)
         lines.append(

@@ -187,8 +187,9 @@ def _explanations(page, n, controls, grid):
             wrong.append("the joints outside their limits differ")
         if js["runs"] != runs:
             wrong.append(f"pitches within the limits {js['runs']} (lib {runs})")
-        if len(js["lines"]) != len(e.lines):
-            wrong.append(f"{len(js['lines'])} lines of explanation (lib {len(e.lines)})")
+        if len(js["lines"]) != len(widgets.ik_explanation_lines(e)):
+            told = len(widgets.ik_explanation_lines(e))
+            wrong.append(f"{len(js['lines'])} lines of explanation (lib {told})")
         if wrong:
             problems.append(f"panel {n} (ik) at {s}: " + "; ".join(wrong))
     return problems[:5], worst, reasons, len(states)

@@ -21,6 +21,7 @@ or ``LIB_FAULTS`` and expected to fail (strictly: once it passes, its entry must
 """
 
 import dataclasses
+import enum
 import importlib
 import inspect
 import pkgutil
@@ -310,8 +311,8 @@ def public_callables():
                 or ".".join(obj.__module__.split(".")[:2]) in DRAWING
             ):
                 continue
-            if inspect.isclass(obj) and issubclass(obj, BaseException):
-                continue
+            if inspect.isclass(obj) and issubclass(obj, (BaseException, enum.Enum)):
+                continue  # errors, and the vocabularies (statuses, reasons): no inputs
             found[_qualified(obj)] = obj
             if inspect.isclass(obj):
                 for attr, member in vars(obj).items():

@@ -6,6 +6,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from lib import lynxmotion as L
+from lib import widgets
 
 RNG_SEEDS = range(5)
 
@@ -96,7 +97,7 @@ def test_ik_explain_agrees_with_ik(seed, huge):
         assert_allclose(np.linalg.norm(e.wrist - [0, 0, L.D1], axis=1), e.wrist_distance)
         if e.reason == "reach":
             assert (e.wrist_distance > L.A3 + L.A4).all()
-            assert e.lines
+            assert widgets.ik_explanation_lines(e)
         if np.isfinite(e.nearest_pitch):
             assert len(L.ik(point, e.nearest_pitch))
             assert -np.pi < e.nearest_pitch <= np.pi  # lib's one convention (dh.wrap)
@@ -106,7 +107,7 @@ def test_ik_explain_agrees_with_ik(seed, huge):
         else:
             assert not len(q) and not len(e.arcs)
         if e.reason == "limits":
-            assert len(e.lines) == 1 + len(q)
+            assert len(widgets.ik_explanation_lines(e)) == 1 + len(q)
 
 
 def test_bad_input_names_the_argument():
@@ -122,7 +123,7 @@ def test_bad_input_names_the_argument():
     with pytest.raises(ValueError, match="arcs"):
         L.merge_arcs([[1.0, 0.0]])
     with pytest.raises(ValueError, match="arcs"):
-        L.format_arcs([1.0, 2.0])
+        widgets.format_arcs([1.0, 2.0])
 
 
 @pytest.mark.parametrize("seed", RNG_SEEDS)
@@ -180,10 +181,10 @@ def test_a_huge_pitch_is_on_the_arcs_exactly_when_ik_solves_it(seed):
 )
 def test_format_arcs_refuses_arcs_merge_arcs_never_gives(arcs):
     with pytest.raises(ValueError, match="^arcs"):
-        L.format_arcs(arcs)
+        widgets.format_arcs(arcs)
 
 
 def test_format_arcs_takes_the_ends_of_its_range():
-    assert L.format_arcs(np.empty((0, 2))) == "no pitch"
-    assert L.format_arcs([[-np.pi, np.pi]]) == "every pitch"
-    assert L.format_arcs([[np.pi, np.pi + 0.5]]) == "180 to -151 deg via 180"
+    assert widgets.format_arcs(np.empty((0, 2))) == "no pitch"
+    assert widgets.format_arcs([[-np.pi, np.pi]]) == "every pitch"
+    assert widgets.format_arcs([[np.pi, np.pi + 0.5]]) == "180 to -151 deg via 180"

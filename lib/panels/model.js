@@ -195,7 +195,7 @@ function bookModel(DATA) {
     return off <= e - s + 1e-12;
   });
 
-  // arcs of pitch in whole degrees, as lynxmotion.format_arcs
+  // arcs of pitch in whole degrees, as widgets.format_arcs
   function formatArcs(arcs) {
     const d = a => (a * 180 / PI).toFixed(0);
     if (arcs.length === 1 && arcs[0][1] - arcs[0][0] >= 2 * PI - 1e-12) return "every pitch";
