@@ -5,6 +5,7 @@ the geometry of obstacles (:mod:`lib.obstacles`). Lengths in metres, angles in r
 in seconds.
 """
 
+import enum
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,6 +20,7 @@ from lib._checks import (
     frozen,
     number,
     positive,
+    within_budget,
 )
 
 #: The largest joint change between two samples of a straight line [rad] before it counts as
@@ -33,8 +35,45 @@ MAX_TRIALS = 400
 #: :data:`lib._checks.MAX_VALUES`.
 MAX_PATH_SAMPLES = MAX_VALUES // 400
 
-#: The statuses of a :class:`DetourPlan`.
-CLEAR, DETOURED, NO_DETOUR = "clear", "detoured", "no detour"
+
+class DetourStatus(enum.StrEnum):
+    """The statuses of a :class:`DetourPlan` (each equal to its string, for JSON)."""
+
+    #: every segment kept the margin as it was
+    CLEAR = "clear"
+    #: some segment needed a detour corner
+    DETOURED = "detoured"
+    #: a segment could not be cleared within ``max_lift``
+    NO_DETOUR = "no detour"
+
+
+CLEAR, DETOURED, NO_DETOUR = DetourStatus.CLEAR, DetourStatus.DETOURED, DetourStatus.NO_DETOUR
+
+
+#: Floats the clearance holds at its peak per sample, link segment and sphere (the segment
+#: distances and their temporaries), and per sample for the frames.
+_CLEARANCE_VALUES_PER_PAIR, _FRAME_VALUES_PER_SAMPLE = 12, 200
+
+
+def _clearance_budget(samples, spheres, name):
+    """``ValueError`` naming ``name`` when the clearance of ``samples`` configurations from
+    ``spheres`` (a list) would exceed the memory budget; checked before anything is made."""
+    need = samples * (
+        _FRAME_VALUES_PER_SAMPLE + 4 * max(len(spheres), 1) * _CLEARANCE_VALUES_PER_PAIR
+    )
+    within_budget(need, name, "values")
+
+
+def _sphere_list(spheres):
+    try:
+        spheres = list(spheres)  # once: a generator would be used up by the check
+    except TypeError as exc:
+        raise TypeError(
+            f"spheres must be a sequence of lib.obstacles.Sphere, got {spheres!r}"
+        ) from exc
+    if not all(isinstance(s, obstacles.Sphere) for s in spheres):
+        raise TypeError("spheres must be a sequence of lib.obstacles.Sphere")
+    return spheres
 
 
 class NoBranchError(ValueError):
@@ -312,7 +351,12 @@ def arm_clearance(q, spheres, *, arm=lynxmotion.AL5B):
     [0.1]
     """
     arm = _arm(arm)
+    spheres = _sphere_list(spheres)
+    shape = q.shape if hasattr(q, "shape") else None
+    if shape is not None and len(shape) == 2:  # a view's size, before it is copied
+        _clearance_budget(shape[0], spheres, "q")
     q = finite_array(q, "q", shape=("M", lynxmotion.N_JOINTS))
+    _clearance_budget(q.shape[0], spheres, "q")
     return obstacles.link_clearance(arm.frames(q)[..., :3, 3], spheres)
 
 
@@ -328,12 +372,18 @@ class DetourPlan:
     (``None`` when there is no detour).
     """
 
-    status: str
+    status: DetourStatus
     corners: np.ndarray
     path: LineTrajectory | None
     blocked: int | None = None
 
     def __post_init__(self):
+        try:
+            status = DetourStatus(self.status)
+        except ValueError:
+            listed = ", ".join(repr(str(v)) for v in DetourStatus)
+            raise ValueError(f"status must be one of {listed}, got {self.status!r}") from None
+        object.__setattr__(self, "status", status)
         object.__setattr__(self, "corners", frozen(self.corners))
 
     @property
@@ -463,18 +513,14 @@ def plan_around(
             f"max_lift / {MAX_TRIALS // 4} = {4 * max_lift / MAX_TRIALS:.3g} m "
             f"(at most {MAX_TRIALS} trials a segment), got {lift}"
         )
-    try:
-        spheres = list(spheres)  # once: a generator would be used up by the check
-    except TypeError as exc:
-        raise TypeError(
-            f"spheres must be a sequence of lib.obstacles.Sphere, got {spheres!r}"
-        ) from exc
-    if not all(isinstance(s, obstacles.Sphere) for s in spheres):
-        raise TypeError("spheres must be a sequence of lib.obstacles.Sphere")
+    spheres = _sphere_list(spheres)
     # the work: every trial of every segment, each a path of up to this many samples
     longest = np.hypot(lengths / 2, max_lift) * 2
     _check_samples(longest, u, r, trajectory.SAMPLE_TIME)
-    work = (1 + 4 * steps) * _path_samples(longest, u, r, trajectory.SAMPLE_TIME)
+    # every slot of every sample of the longest trial against every sphere, at once
+    per_trial = _path_samples(longest, u, r, trajectory.SAMPLE_TIME)
+    _clearance_budget(4 * per_trial, spheres, "spheres")
+    work = (1 + 4 * steps) * per_trial
     if work > MAX_WORK:
         raise ValueError(
             f"u = {u:g} m/s asks for up to {work:.3g} path samples over "
@@ -487,9 +533,7 @@ def plan_around(
             # every slot that the path so far can end in may start the trial, and the trial
             # may pass from slot to slot: a corner counts as soon as any continuous solution
             # within the limits keeps the margin along it
-            trial_ends = _clear_ends(
-                np.array(trial), pitch, roll, u, r, spheres, margin, ends, arm
-            )
+            trial_ends = _clear_ends(np.array(trial), pitch, roll, u, r, spheres, margin, ends, arm)
             if trial_ends:
                 corners.extend(trial[1:])
                 detoured |= len(trial) > 2
@@ -500,8 +544,6 @@ def plan_around(
     corners = np.array(corners)
     # each segment's sweep started where the one before could end, so the joined path has a
     # continuous solution that keeps the margin; this sweep finds it
-    path = _line(
-        corners, pitch, roll, u, r, trajectory.SAMPLE_TIME, 0b1111, spheres, margin, arm
-    )
+    path = _line(corners, pitch, roll, u, r, trajectory.SAMPLE_TIME, 0b1111, spheres, margin, arm)
     assert path is not None  # each segment's sweep found a start the one before can end in
     return DetourPlan(DETOURED if detoured else CLEAR, corners, path)

@@ -366,3 +366,34 @@ def test_plan_around_tries_the_segment_on_every_branch_before_a_detour():
     assert_allclose(plan.corners, [a, b])
     assert (plan.path.branches == 1).all()
     assert arm_paths.arm_clearance(plan.path.q, sphere).min() >= 0.005
+
+
+def test_statuses_are_one_vocabulary_that_keeps_its_strings():
+    import json
+
+    assert arm_paths.CLEAR == "clear"
+    assert json.dumps([arm_paths.NO_DETOUR]) == '["no detour"]'
+    assert set(arm_paths.DetourStatus) == {arm_paths.CLEAR, arm_paths.DETOURED, arm_paths.NO_DETOUR}
+    plan = arm_paths.DetourPlan("detoured", VIA, None)
+    assert plan.status is arm_paths.DETOURED
+    with pytest.raises(ValueError, match="status must be one of 'clear', 'detoured', 'no detour'"):
+        arm_paths.DetourPlan("detour", VIA, None)
+    assert json.dumps([lynxmotion.IKReason.REACH]) == '["reach"]'
+    assert lynxmotion.ik_explain([0.5, 0.0, 0.1], 0.0).reason is lynxmotion.IKReason.REACH
+
+
+def test_too_many_spheres_or_rows_are_refused_before_the_work():
+    import tracemalloc
+
+    many = [obstacles.Sphere((1.0, 1.0, float(k)), 0.01) for k in range(100_000)]
+    with pytest.raises(ValueError, match="^spheres asks for .* values, more than the limit"):
+        arm_paths.plan_around(VIA, many, PITCH, u=0.1, r=3)
+    view = np.broadcast_to(np.zeros(5), (10**8, 5))
+    tracemalloc.start()
+    try:
+        with pytest.raises(ValueError, match="^q asks for .* values"):
+            arm_paths.arm_clearance(view, [obstacles.Sphere((0.2, 0.0, 0.2), 0.05)])
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 10**7

@@ -222,3 +222,20 @@ def test_tangent_bug_flowchart_draws_with_separate_loop_lanes():
     assert len(lanes) == 3
     assert len(set(lanes)) == 3  # three loops back, none drawn over another
     plt.close(fig)
+
+
+def test_the_arm_drawing_draws_the_arm_it_is_given():
+    import dataclasses
+
+    longer = dataclasses.replace(lynxmotion.AL5B, a4=0.15)
+    q = np.radians([20, 70, -40, -60, 0])
+    fig = plt.figure()
+    ax = plotting.setup_arm_axes(fig.add_subplot(projection="3d"), arm=longer)
+    assert ax.get_zlim()[1] == pytest.approx(0.1 + 0.35)
+    artists = plotting.draw_arm(ax, q, show_frames=False, arm=longer)
+    drawn = np.array(artists["links"].get_data_3d()).T
+    np.testing.assert_allclose(drawn, longer.frames(q)[:, :3, 3], atol=1e-12)
+    plotting.update_arm(artists, q + 0.1)
+    drawn = np.array(artists["links"].get_data_3d()).T
+    np.testing.assert_allclose(drawn, longer.frames(q + 0.1)[:, :3, 3], atol=1e-12)
+    plt.close(fig)

@@ -25,12 +25,16 @@ ARM_COLOUR = "0.25"
 REACH = lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5  # from the shoulder [m]
 
 
-def setup_arm_axes(ax, *, reach=REACH, z_min=0.0, elev=25, azim=-60, zoom=1.15):
-    """Fix limits, equal aspect, labels and view of a 3-D axis for the AL5B."""
+def setup_arm_axes(
+    ax, *, reach=None, z_min=0.0, elev=25, azim=-60, zoom=1.15, arm=lynxmotion.AL5B
+):
+    """Fix limits, equal aspect, labels and view of a 3-D axis for the arm (by default the
+    AL5B); ``reach`` [m] defaults to the arm's ``a3 + a4 + d5``."""
+    reach = arm.reach if reach is None else reach
     ax.set_xlim(-reach, reach)
     ax.set_ylim(-reach, reach)
-    ax.set_zlim(z_min, lynxmotion.D1 + reach)
-    ax.set_box_aspect((2 * reach, 2 * reach, lynxmotion.D1 + reach - z_min), zoom=zoom)
+    ax.set_zlim(z_min, arm.d1 + reach)
+    ax.set_box_aspect((2 * reach, 2 * reach, arm.d1 + reach - z_min), zoom=zoom)
     for axis, name in zip((ax.xaxis, ax.yaxis, ax.zaxis), "xyz", strict=True):
         # three ticks at most: a 3-D axis seen at a slant has little room for its labels, and
         # the locator stays when a notebook sets closer limits afterwards
@@ -135,8 +139,18 @@ def _label_offsets(F):
     return offsets
 
 
-def draw_arm(ax, q, *, show_frames=True, frame_length=0.04, colour=ARM_COLOUR, alpha=1.0):
-    """Draw the AL5B at joint angles ``q`` (5,) [rad] on a 3-D axis.
+def draw_arm(
+    ax,
+    q,
+    *,
+    show_frames=True,
+    frame_length=0.04,
+    colour=ARM_COLOUR,
+    alpha=1.0,
+    arm=lynxmotion.AL5B,
+):
+    """Draw the arm (by default the AL5B, a :class:`lib.lynxmotion.Arm`) at joint angles
+    ``q`` (5,) [rad] on a 3-D axis.
 
     The links are the segments between consecutive frame origins (base column, upper arm,
     forearm, wrist to gripper point). With ``show_frames`` every frame {0}..{5} is drawn as a
@@ -148,7 +162,7 @@ def draw_arm(ax, q, *, show_frames=True, frame_length=0.04, colour=ARM_COLOUR, a
         ``"links"`` (Line3D), ``"frames"`` (list of artist lists, one per frame, or empty),
         ``"frame_length"``; pass it to :func:`update_arm` to move the arm.
     """
-    F = lynxmotion.frames(q)
+    F = arm.frames(q)
     origins = F[:, :3, 3]
     (links,) = ax.plot(
         *origins.T,
@@ -168,12 +182,12 @@ def draw_arm(ax, q, *, show_frames=True, frame_length=0.04, colour=ARM_COLOUR, a
                 draw_frame(ax, T, f"{{{i}}}", length=frame_length, label_offset=offsets[i])
             )
         _separate_labels(ax, [triad[3] for triad in triads])
-    return {"links": links, "frames": triads, "frame_length": frame_length}
+    return {"links": links, "frames": triads, "frame_length": frame_length, "arm": arm}
 
 
 def update_arm(artists, q):
     """Move an arm drawn by :func:`draw_arm` to joint angles ``q`` (5,) [rad], in place."""
-    F = lynxmotion.frames(q)
+    F = artists.get("arm", lynxmotion.AL5B).frames(q)
     artists["links"].set_data_3d(*F[:, :3, 3].T)
     offsets = _label_offsets(F)
     for i, triad in enumerate(artists["frames"]):
@@ -184,11 +198,13 @@ def update_arm(artists, q):
 
 
 @for_phone
-def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), **view):
+def arm_figure(
+    q, *, show_frames=True, title=None, figsize=(5.5, 5.0), arm=lynxmotion.AL5B, **view
+):
     """A figure of the arm at ``q`` (5,) [rad], frames drawn; returns ``(fig, ax)``."""
     fig = plt.figure(figsize=figsize)
-    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
-    draw_arm(ax, q, show_frames=show_frames)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), arm=arm, **view)
+    draw_arm(ax, q, show_frames=show_frames, arm=arm)
     if title:
         ax.set_title(title)
     return fig, ax
@@ -196,7 +212,15 @@ def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), **view):
 
 @for_phone
 def configurations_figure(
-    qs, labels, *, faded=None, label_at="tool", figsize=(6.0, 5.0), title=None, **view
+    qs,
+    labels,
+    *,
+    faded=None,
+    label_at="tool",
+    figsize=(6.0, 5.0),
+    title=None,
+    arm=lynxmotion.AL5B,
+    **view,
 ):
     """Several arm configurations ``qs`` (k, 5) [rad] overlaid and labelled.
 
@@ -206,17 +230,19 @@ def configurations_figure(
     qs = np.asarray(qs, dtype=float).reshape(-1, lynxmotion.N_JOINTS)
     faded = np.zeros(len(qs), dtype=bool) if faded is None else np.asarray(faded, dtype=bool)
     fig = plt.figure(figsize=figsize)
-    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), arm=arm, **view)
     colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(len(qs), 1)))
     texts = []
     for q, label, colour, pale in zip(qs, labels, colours, faded, strict=True):
-        artists = draw_arm(ax, q, show_frames=False, colour=colour, alpha=0.35 if pale else 1.0)
+        artists = draw_arm(
+            ax, q, show_frames=False, colour=colour, alpha=0.35 if pale else 1.0, arm=arm
+        )
         if pale:
             artists["links"].set_linestyle("--")
         if label_at == "legend":
             artists["links"].set_label(label)
             continue
-        where = lynxmotion.frames(q)[3 if label_at == "elbow" else 5, :3, 3]
+        where = arm.frames(q)[3 if label_at == "elbow" else 5, :3, 3]
         texts.append(ax.text(*where + [0.0, 0.0, 0.015], label, color=colour))
     _separate_labels(ax, texts)
     if label_at == "legend" and len(qs):
@@ -256,9 +282,10 @@ def animate_arm(
     title=None,
     spheres=(),
     guide=None,
+    arm=lynxmotion.AL5B,
     **view,
 ):
-    """Animate the arm along joint vectors ``q_path`` (frames, 5) [rad].
+    """Animate the arm (by default the AL5B) along joint vectors ``q_path`` (frames, 5) [rad].
 
     The tool point leaves a trail when ``trail`` is set; ``spheres`` are drawn as obstacles and
     ``guide`` (k, 3), if given, as a dashed line (say, the planned path). Returns the
@@ -267,14 +294,14 @@ def animate_arm(
     """
     q_path = np.asarray(q_path, dtype=float)
     fig = plt.figure(figsize=figsize, dpi=dpi)
-    ax = setup_arm_axes(fig.add_subplot(projection="3d"), **view)
+    ax = setup_arm_axes(fig.add_subplot(projection="3d"), arm=arm, **view)
     if title:
         ax.set_title(title)
     draw_spheres(ax, spheres)
     if guide is not None:
         ax.plot(*np.asarray(guide).T, "--", color="0.5", lw=1)
-    artists = draw_arm(ax, q_path[0], show_frames=show_frames)
-    tool = lynxmotion.position(q_path)
+    artists = draw_arm(ax, q_path[0], show_frames=show_frames, arm=arm)
+    tool = arm.position(q_path)
     (path_line,) = ax.plot([], [], [], color="tab:orange", lw=1.5)
 
     def step(k):
