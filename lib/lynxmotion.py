@@ -20,7 +20,6 @@ radians, lengths metres; arrays are batched over leading dimensions, so ``q`` of
 
 import dataclasses
 import enum
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,7 +83,9 @@ def _q(q, what):
     shape alone (a broadcast view of 10^8 rows is refused before it is copied)."""
     shape = np.shape(q) if hasattr(q, "shape") else None
     if shape is not None and len(shape):
-        rows = math.prod(shape[:-1])
+        rows = 1
+        for n in shape[:-1]:  # exact, in Python integers
+            rows *= n
         within_budget(rows * _VALUES_PER_CONFIGURATION[what], "q", "values")
     return finite_array(q, "q", last=N_JOINTS)
 

@@ -24,12 +24,13 @@ MATH_MODULES = [
 ROOMS = {
     "_checks": {"numpy", "numbers"},
     "dh": {"numpy", "lib._checks"},
-    "lynxmotion": {"numpy", "dataclasses", "lib.dh", "lib._checks"},
+    "lynxmotion": {"numpy", "dataclasses", "enum", "lib.dh", "lib._checks"},
     "trajectory": {"numpy", "dataclasses", "lib._checks"},
     "obstacles": {"numpy", "dataclasses", "lib._checks"},
     "arm_paths": {
         "numpy",
         "dataclasses",
+        "enum",
         "lib.dh",
         "lib.lynxmotion",
         "lib.trajectory",
