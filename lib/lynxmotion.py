@@ -72,21 +72,30 @@ class IKReason(enum.StrEnum):
     REACH = "reach"
 
 
-#: The floats that each configuration costs the functions of an arm at their peak (the
-#: input, the angles, the result and its temporaries); a view or a broadcast of more
-#: configurations than ``MAX_VALUES`` allows is refused from its shape, before any copy.
-_VALUES_PER_CONFIGURATION = {"fk": 48, "frames": 200, "position": 24, "pitch": 8, "limits": 24}
+#: The floats per configuration that the functions of an arm hold at their peak (measured
+#: with tracemalloc: ``frames`` 181, ``fk`` 26, ``position`` 14; ``pitch`` and
+#: ``within_limits`` hold the angles' copy). A view or a broadcast of more configurations
+#: than ``MAX_VALUES`` allows is refused from its shape, before any copy.
+_VALUES_PER_CONFIGURATION = {"fk": 26, "frames": 184, "position": 16, "pitch": 6, "limits": 6}
+#: Floats per gripper point of :meth:`Arm.pitch_arcs` at its peak (measured 37).
+_ARCS_VALUES_PER_POINT = 40
 
 
-def _q(q, what):
-    """``q`` as a float array (..., 5), its size checked against the memory budget from its
-    shape alone (a broadcast view of 10^8 rows is refused before it is copied)."""
-    shape = np.shape(q) if hasattr(q, "shape") else None
+def _rows_within_budget(value, name, per_row):
+    """``ValueError`` naming ``name`` when an array's rows (all but its last axis) times
+    ``per_row`` floats exceed the memory budget: read from its shape alone, so a broadcast
+    view of 10^8 rows is refused before it is copied."""
+    shape = value.shape if hasattr(value, "shape") else None
     if shape is not None and len(shape):
         rows = 1
         for n in shape[:-1]:  # exact, in Python integers
             rows *= n
-        within_budget(rows * _VALUES_PER_CONFIGURATION[what], "q", "values")
+        within_budget(rows * per_row, name, "values")
+
+
+def _q(q, what):
+    """``q`` as a float array (..., 5), its size checked first (:func:`_rows_within_budget`)."""
+    _rows_within_budget(q, "q", _VALUES_PER_CONFIGURATION[what])
     return finite_array(q, "q", last=N_JOINTS)
 
 
@@ -576,9 +585,7 @@ class Arm:
         >>> sol.labels, sol.inside[sol.ok].tolist(), sol.reason
         (('forward, elbow up', 'forward, elbow down'), [True, False], <IKReason.REACHED: 'reached'>)
         """
-        shape = np.shape(positions) if hasattr(positions, "shape") else None
-        if shape is not None and len(shape) == 2:
-            within_budget(shape[0] * _IK_VALUES_PER_TARGET, "positions", "values")
+        _rows_within_budget(positions, "positions", _IK_VALUES_PER_TARGET)
         p = finite_array(positions, "positions", last=3)
         if p.ndim not in (1, 2):
             raise ValueError(f"positions must have shape (3,) or (N, 3), got shape {p.shape}")
@@ -703,6 +710,7 @@ class Arm:
         ValueError
             If ``positions`` does not end in a dimension of 3 or holds NaN or inf.
         """
+        _rows_within_budget(positions, "positions", _ARCS_VALUES_PER_POINT)
         p = finite_array(positions, "positions", last=3)
         a3, a4, d5 = self.a3, self.a4, self.d5
         rho = np.hypot(p[..., 0], p[..., 1])
@@ -818,8 +826,8 @@ class Arm:
 
 _FK_BLOCK = 4096
 #: Floats per target of :meth:`Arm.ik` at its peak (four slots of five angles, the masks,
-#: the temporaries of the two families)
-_IK_VALUES_PER_TARGET = 200
+#: the temporaries of the two families; measured 152)
+_IK_VALUES_PER_TARGET = 160
 
 #: Floats :meth:`Arm.workspace` holds at its peak per configuration (the grid, the joint
 #: vectors and the batched transforms of ``position``; measured 15), the estimate of its

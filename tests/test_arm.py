@@ -288,3 +288,5 @@ def test_a_broadcast_view_of_too_many_rows_is_refused_before_any_copy(name):
     assert peak < 10**7
     with pytest.raises(ValueError, match="^positions asks for"):
         AL5B.ik(np.broadcast_to(np.zeros(3), (10**8, 3)), 0.0)
+    with pytest.raises(ValueError, match="^positions asks for"):
+        AL5B.pitch_arcs(np.broadcast_to(np.zeros(3), (10**4, 10**4, 3)))
