@@ -364,7 +364,7 @@ ex-square-endpoints:
     - ["ends_sq holds two points", "np.shape(ends_sq) == (2, 2)",
        "one interval of continuity has two ends"]
     - ["both lie on the square's outline",
-       "bool((np.abs(np.asarray(ends_sq)[:, 0] - 2.5).max() <= 0.5 + 1e-9) and (np.abs(np.asarray(ends_sq)[:, 1]).max() <= 0.5 + 1e-9))",
+       "bool(max(shapely.Polygon([(2, -0.5), (3, -0.5), (3, 0.5), (2, 0.5)]).boundary.distance(shapely.Point(p)) for p in np.asarray(ends_sq)) < 1e-9)",
        "the square is [2, 3] x [-0.5, 0.5]"]
   hidden:
     - ["they are the near corners, up to the rays' spacing",
@@ -417,8 +417,8 @@ ex-range-study:
   hidden:
     - ["inf_wins is the share table_s gives", "abs(float(inf_wins) - np.mean(np.asarray(table_s)[-1] <= np.asarray(table_s).min(axis=0) + 1e-9)) < 1e-12",
        "ties included"]
-    - ["no range is best on every world", "len(set(np.asarray(table_s).argmin(axis=0).tolist())) > 1",
-       "compare column by column"]
+    - ["no range alone is best on every world", "(lambda t: len(set(t.argmin(axis=0)[np.isclose(t, t.min(axis=0), rtol=0, atol=1e-9).sum(axis=0) == 1].tolist())) > 1)(np.asarray(table_s))",
+       "compare column by column; a world where ranges tie crowns none"]
     - ["the first world's ratio at R = 1",
        "(lambda w: abs(float(table_s[1][0]) - bug.tangent_bug(w.obstacles, w.start, w.goal, step=0.1, sensor_range=1.0).length / bug.shortest_path(w.obstacles, w.start, w.goal).length) < 1e-9)(bug.World(tuple(bug.random_obstacles((1, 2), (7, 6), 6, seed=200)), (1, 2), (7, 6)))",
        "seed 200, step 0.1"]
