@@ -111,8 +111,8 @@ class Arm:
     forearm, ``d5`` the wrist-to-gripper-point distance [m]; ``limits`` the joint ranges
     (5, 2) [rad], rows q1..q5, columns (lower, upper); ``rel_tol`` the tolerance, relative
     to the links' span ``a3 + a4``, within which a wrist point counts as on the edge of the
-    links' reach (:attr:`edge_tol`) and a point as on the base axis or at the shoulder
-    (:attr:`axis_tol`): 1e-12 m for the AL5B, and scaled with the arm. The DH table is
+    links' reach (``edge_tol``) and a point as on the base axis or at the shoulder
+    (``axis_tol``): 1e-12 m for the AL5B, and scaled with the arm. The DH table is
     ``alpha = (0, 90, 0, 0, -90) deg``, ``a = (0, 0, a3, a4, 0)``, ``d = (d1, 0, 0, 0, d5)``.
 
     Two arms are equal when their lengths, limits and tolerance are. Non-finite or negative
@@ -202,7 +202,7 @@ class Arm:
 
         Six links, ``base_link`` (frame 0) and ``link1`` .. ``link5`` (frame ``i`` of the DH
         table; the gripper point is the origin of ``link5``), joined by the revolute joints
-        ``q1`` .. ``q5`` about their ``z`` axes, with :attr:`limits` as their ``lower`` and
+        ``q1`` .. ``q5`` about their ``z`` axes, with ``limits`` as their ``lower`` and
         ``upper`` limits. Each joint's origin is its link's modified-DH transform at ``q =
         0``: ``R_x(alpha) T_x(a) R_z(theta) T_z(d) = T_x(a) R_x(alpha) T_z(d) R_z(theta)``,
         so ``xyz = (a, -d sin alpha, d cos alpha)`` and ``rpy = (alpha, 0, 0)``, and the
@@ -379,7 +379,7 @@ class Arm:
         return q[..., 1] + q[..., 2] + q[..., 3]
 
     def within_limits(self, q):
-        """Boolean mask: which joint vectors lie within :attr:`limits` (Table 1.3).
+        """Boolean mask: which joint vectors lie within ``limits`` (Table 1.3).
 
         Parameters
         ----------
@@ -403,7 +403,7 @@ class Arm:
         """Every combination of ``samples`` evenly spaced angles per joint q1..q4 (q5 = 0).
 
         The report's sampled workspace (section 1.1.2): each joint range of
-        :attr:`limits` is split into ``samples`` angles including both ends.
+        ``limits`` is split into ``samples`` angles including both ends.
 
         Parameters
         ----------
@@ -438,7 +438,7 @@ class Arm:
 
     # ---------------------------------------------------------------- inverse kinematics
     def _into_limits(self, q):
-        """Each wrapped angle, or its turn by 2 pi where that lies within :attr:`limits` and
+        """Each wrapped angle, or its turn by 2 pi where that lies within ``limits`` and
         the angle itself does not: the joint's true angle (q4 = -pi at its lower limit,
         which :func:`lib.dh.wrap` writes as +pi)."""
         tol = 1e-12
@@ -538,7 +538,7 @@ class Arm:
             ``q`` (4, 5) or (N, 4, 5) [rad], ``ok``, ``inside`` (4,) or (N, 4), the slots'
             labels :data:`IK_BRANCHES`, and :attr:`IKSolutions.reason`. The joint vectors
             are wrapped to (-pi, pi] (but an angle whose turn by 2 pi lies within
-            :attr:`limits` while it does not, such as q4 = -pi, is given as that turn: the
+            ``limits`` while it does not, such as q4 = -pi, is given as that turn: the
             limits are closed intervals on the true angle), in the slots of
             :data:`IK_BRANCHES`: forward family (``q1 = atan2(p_y, p_x)``) elbow up, elbow
             down, then the back family (``q1 + pi``, the arm reaching back over its base)
@@ -568,7 +568,7 @@ class Arm:
         the shoulder and elbow solve the planar two-link problem ``u = a3 c2 + a4 c23``,
         ``v = a3 s2 + a4 s23``; then ``q4 = psi - q2 - q3`` and ``q5 = roll``. Two
         conventions cover the degenerate cases: a gripper point on the base axis (within
-        :attr:`axis_tol`) can be reached with any ``q1``, and gets ``q1 = 0`` (forward) and
+        ``axis_tol``) can be reached with any ``q1``, and gets ``q1 = 0`` (forward) and
         ``pi`` (back); a wrist point at the shoulder (possible when ``a3 = a4``) can be
         reached with any ``q2``, and gets ``q2 = 0``.
 
@@ -686,7 +686,7 @@ class Arm:
         the shoulder and ``beta = atan2(p_z - d1, w)`` (``w = +-sqrt(p_x^2 + p_y^2)``, the
         family). The family reaches where that distance lies within ``[|a3 - a4|, a3 +
         a4]``: at most two arcs of pitch per family. (:meth:`ik` counts a wrist within
-        :attr:`edge_tol` of that span as on it, and so does this span: at full reach an arc
+        ``edge_tol`` of that span as on it, and so does this span: at full reach an arc
         is a window of a few microradians, not a point that rounding may lose.)
 
         Parameters

@@ -233,24 +233,24 @@ ex-blend-acceleration:
 ex-branch-flip:
   points: 2
   answer: |
-    up_from = ...      # the line parameter s (0 at the start, 1 at the end) from which elbow up works
-    down_until = ...   # the s up to which elbow down works
-    refused = ...      # True when arm_paths.line_trajectory refuses the line
+    back_until = ...     # the line parameter s (0 at the start, 1 at the end) up to which the back family's solution is within the limits
+    forward_from = ...   # the s from which the forward family's solution is
+    q1_gap_deg = ...     # how far apart the two postures' waist angles are where they hand over, in degrees
+    refused = ...        # True when arm_paths.line_trajectory refuses the line
   tests:
-    - ["up_from and down_until are points of the line", "0 <= float(up_from) <= 1 and 0 <= float(down_until) <= 1",
+    - ["back_until and forward_from are points of the line",
+       "0 <= float(back_until) <= 1 and 0 <= float(forward_from) <= 1",
        "s runs from 0 at the start to 1 at the end"]
     - ["refused is a truth value", "isinstance(refused, (bool, np.bool_))",
        "try the call and catch its ValueError"]
   hidden:
-    - ["the branches hand over at one point inside the line",
-       "0 < float(down_until) < 1 and abs(float(up_from) - float(down_until)) <= 2e-3",
-       "every point is reachable, by one branch or the other"]
-    - ["where elbow up starts to work", "abs(float(up_from) - np.linspace(0, 1, 1001)[lynxmotion.ik_batch(np.array([0.06, 0.02, 0.33]) + np.linspace(0, 1, 1001)[:, None] * np.array([0.0, 0.1, -0.06]), np.radians(-45)).inside[:, 0]].min()) <= 2e-3",
-       "sample the line finely"]
-    - ["where elbow down stops working", "abs(float(down_until) - np.linspace(0, 1, 1001)[lynxmotion.ik_batch(np.array([0.06, 0.02, 0.33]) + np.linspace(0, 1, 1001)[:, None] * np.array([0.0, 0.1, -0.06]), np.radians(-45)).inside[:, 1]].max()) <= 2e-3",
-       "sample the line finely"]
+    - ["the two families hand over where the line crosses x = 0",
+       "abs(float(back_until) - 0.5) <= 2e-3 and abs(float(forward_from) - 0.5) <= 2e-3",
+       "behind the base axis only the back family is within the limits, in front only the forward one"]
+    - ["the waist would have to turn half a turn", "abs(float(q1_gap_deg) - 180.0) < 0.5",
+       "compare q1 of the two solutions at the middle of the line"]
     - ["line_trajectory refuses the line", "refused is True or refused is np.True_",
-       "it looks for one branch that covers the line"]
+       "no solution within the limits continues along the whole line"]
 
 ex-bigger-sphere:
   points: 3
