@@ -585,14 +585,14 @@ class Arm:
         >>> sol.labels, sol.inside[sol.ok].tolist(), sol.reason
         (('forward, elbow up', 'forward, elbow down'), [True, False], <IKReason.REACHED: 'reached'>)
         """
-        _rows_within_budget(positions, "positions", _IK_VALUES_PER_TARGET)
+        _rows_within_budget(positions, "positions", _IK_RESULT_VALUES_PER_TARGET)
         p = finite_array(positions, "positions", last=3)
         if p.ndim not in (1, 2):
             raise ValueError(f"positions must have shape (3,) or (N, 3), got shape {p.shape}")
         single = p.ndim == 1
         p = p.reshape(-1, 3)
         n = p.shape[0]
-        within_budget(n * _IK_VALUES_PER_TARGET, "positions", "values")
+        within_budget(n * _IK_RESULT_VALUES_PER_TARGET, "positions", "values")
         psi = finite_array(pitch, "pitch")
         r = finite_array(roll, "roll")
         for name, value in (("pitch", psi), ("roll", r)):
@@ -600,10 +600,22 @@ class Arm:
                 want = "a scalar" if single else f"a scalar or have shape ({n},)"
                 raise ValueError(f"{name} must be {want}, got shape {value.shape}")
         psi, r = np.broadcast_to(psi, (n,)), np.broadcast_to(r, (n,))
-        q, ok = self._solve(
-            p, self._q1_from_position(p), np.stack([psi, psi], axis=1), np.stack([r, r], axis=1)
-        )
-        inside = ok & self.within_limits(np.where(ok[..., None], q, 0.0))
+        # solved in blocks whose working set stays within the budget; only the result grows
+        # with n (its size was checked above)
+        q = np.empty((n, len(IK_BRANCHES), N_JOINTS))
+        ok = np.empty((n, len(IK_BRANCHES)), dtype=bool)
+        inside = np.empty_like(ok)
+        for start in range(0, n, _IK_BLOCK):  # at most n / _IK_BLOCK + 1 blocks
+            part = slice(start, start + _IK_BLOCK)
+            q[part], ok[part] = self._solve(
+                p[part],
+                self._q1_from_position(p[part]),
+                np.stack([psi[part], psi[part]], axis=1),
+                np.stack([r[part], r[part]], axis=1),
+            )
+            inside[part] = ok[part] & self.within_limits(
+                np.where(ok[part][..., None], q[part], 0.0)
+            )
         if single:
             q, ok, inside = q[0], ok[0], inside[0]
         return IKSolutions(q=q, ok=ok, inside=inside)
@@ -828,6 +840,11 @@ _FK_BLOCK = 4096
 #: Floats per target of :meth:`Arm.ik` at its peak (four slots of five angles, the masks,
 #: the temporaries of the two families; measured 152)
 _IK_VALUES_PER_TARGET = 160
+#: Floats per target of the result of :meth:`Arm.ik` (q of four slots of five angles, two
+#: masks of four), which bounds how many targets one call takes; the working set is bounded
+#: by solving them in blocks of :data:`_IK_BLOCK`
+_IK_RESULT_VALUES_PER_TARGET = 28
+_IK_BLOCK = MAX_VALUES // _IK_VALUES_PER_TARGET
 
 #: Floats :meth:`Arm.workspace` holds at its peak per configuration (the grid, the joint
 #: vectors and the batched transforms of ``position``; measured 15), the estimate of its
