@@ -235,7 +235,7 @@ ex-branch-flip:
   answer: |
     back_until = ...     # the line parameter s (0 at the start, 1 at the end) up to which the back family's solution is within the limits
     forward_from = ...   # the s from which the forward family's solution is
-    q1_gap_deg = ...     # how far apart the two postures' waist angles are where they hand over, in degrees
+    jump_deg = ...       # the change of q1, q2, q3, q4 between the two postures where they hand over, in degrees
     refused = ...        # True when arm_paths.line_trajectory refuses the line
   tests:
     - ["back_until and forward_from are points of the line",
@@ -247,8 +247,9 @@ ex-branch-flip:
     - ["the two families hand over where the line crosses x = 0",
        "abs(float(back_until) - 0.5) <= 2e-3 and abs(float(forward_from) - 0.5) <= 2e-3",
        "behind the base axis only the back family is within the limits, in front only the forward one"]
-    - ["the waist would have to turn half a turn", "abs(float(q1_gap_deg) - 180.0) < 0.5",
-       "compare q1 of the two solutions at the middle of the line"]
+    - ["every joint changes where they hand over, the waist by half a turn",
+       "np.shape(jump_deg) == (4,) and bool(np.allclose(np.abs(np.asarray(jump_deg, dtype=float)), np.degrees(np.abs(np.diff(lynxmotion.ik_batch(np.array([[0.0, 0.06, 0.3]]), np.radians(-30)).q[0][[0, 2], :4], axis=0)))[0], atol=0.5))",
+       "compare the two solutions within the limits at the middle of the line, joint by joint"]
     - ["line_trajectory refuses the line", "refused is True or refused is np.True_",
        "no solution within the limits continues along the whole line"]
 
