@@ -25,6 +25,7 @@ import itertools
 import json
 import textwrap
 from dataclasses import dataclass
+from enum import StrEnum
 from pathlib import Path
 
 import ipywidgets as w
@@ -35,6 +36,7 @@ import shapely
 
 from lib import bug, lynxmotion, parallel, plotting, trajectory
 from lib._checks import choice, point
+from lib.bug.result import vocabulary
 
 # room for the description on the left and the value read out on the right
 SLIDER_STYLE = {"description_width": "90px"}
@@ -52,11 +54,23 @@ def front_end_script():
     return '(() => {\n"use strict";\n' + "\n".join(parts) + "})();\n"
 
 
+class ControlKind(StrEnum):
+    """The kinds of a panel's control (the panels' JSON keeps the strings)."""
+
+    SLIDER = "slider"
+    """Numbers from ``lo`` to ``hi`` by ``step``, shown with ``digits`` decimals."""
+    SELECT = "select"
+    """A menu of ``options``."""
+    CHOICE = "choice"
+    """A slider over ``options``."""
+
+
 @dataclass(frozen=True)
 class Control:
-    """One control of a panel, in both forms: ``kind`` is ``"slider"`` (numbers from ``lo``
-    to ``hi`` by ``step``, shown with ``digits`` decimals), ``"select"`` (a menu of
-    ``options``) or ``"choice"`` (a slider over ``options``)."""
+    """One control of a panel, in both forms: ``kind`` is a ``ControlKind`` (or its string),
+    ``SLIDER`` (numbers from ``lo`` to ``hi`` by ``step``, shown with ``digits`` decimals),
+    ``SELECT`` (a menu of ``options``) or ``CHOICE`` (a slider over ``options``); an unknown
+    kind raises ``ValueError`` naming ``kind``."""
 
     name: str
     label: str
@@ -65,16 +79,19 @@ class Control:
     hi: float = 0
     step: float = 1
     digits: int = 0
-    kind: str = "slider"
+    kind: ControlKind = ControlKind.SLIDER
     options: tuple = ()
+
+    def __post_init__(self):
+        object.__setattr__(self, "kind", vocabulary(self.kind, ControlKind, "kind"))
 
     def widget(self):
         """The ipywidgets control."""
         common = {"description": self.label, "style": SLIDER_STYLE}
-        if self.kind == "select":
+        if self.kind == ControlKind.SELECT:
             return w.Dropdown(options=list(self.options), value=self.value, **common)
         common.update(continuous_update=False, layout=w.Layout(**SLIDER_LAYOUT))
-        if self.kind == "choice":
+        if self.kind == ControlKind.CHOICE:
             return w.SelectionSlider(options=list(self.options), value=self.value, **common)
         if self.digits == 0:
             return w.IntSlider(
@@ -97,7 +114,7 @@ class Control:
         """The labelled, keyboard-operable HTML control and its read-out value."""
         ident = f"{prefix}-{self.name}"
         label = f'<label for="{ident}">{html.escape(self.label)}</label>'
-        if self.kind == "select":
+        if self.kind == ControlKind.SELECT:
             options = "".join(
                 f"<option{' selected' if o == self.value else ''}>{html.escape(str(o))}</option>"
                 for o in self.options
@@ -106,7 +123,7 @@ class Control:
                 f'<div class="panel-control">{label}<select id="{ident}" '
                 f'name="{self.name}">{options}</select></div>'
             )
-        if self.kind == "choice":
+        if self.kind == ControlKind.CHOICE:
             limits = (
                 f'min="0" max="{len(self.options) - 1}" step="1" '
                 f'value="{list(self.options).index(self.value)}"'
@@ -504,7 +521,7 @@ def parallel_panel(robot=None, pose0=(250, 145, 0), mode="+++"):
             "mode",
             "mode",
             mode,
-            kind="select",
+            kind=ControlKind.SELECT,
             options=tuple(parallel.mode_label(m) for m in parallel.MODES),
         ),
     ]
@@ -567,7 +584,7 @@ def scene_panel(controls, scene, title, extent):
     of the panel.
     """
     for c in controls:
-        if c.kind not in ("select", "choice"):
+        if c.kind not in (ControlKind.SELECT, ControlKind.CHOICE):
             raise ValueError(f"control {c.name!r} must be a select or a choice, got {c.kind!r}")
     layers, index, scenes = [], {}, {}
     for combo in itertools.product(*(c.options for c in controls)):
@@ -736,16 +753,19 @@ def bug_panel(world="report", sensor_range="1", step=0.05, planner="Tangent Bug"
     if planner not in PLANNER_MENU:
         raise ValueError(f"planner must be one of {PLANNER_MENU}, got {planner!r}")
     menus = [
-        Control("world", "world", world, kind="select", options=tuple(bug.WORLDS)),
-        Control("planner", "planner", planner, kind="select", options=PLANNER_MENU),
+        Control("world", "world", world, kind=ControlKind.SELECT, options=tuple(bug.WORLDS)),
+        Control("planner", "planner", planner, kind=ControlKind.SELECT, options=PLANNER_MENU),
     ]
     live = menus + [
-        Control("sensor_range", "range R", sensor_range, kind="choice", options=RANGES),
+        Control("sensor_range", "range R", sensor_range, kind=ControlKind.CHOICE, options=RANGES),
         # the planners need a step of at most the safety distance (0.1) the panel draws
         Control("step", "step", step, 0.02, 0.1, 0.01, digits=2),
     ]
     near = min(STATIC_STEPS, key=lambda s: abs(float(s) - step))
-    static = menus + [live[2], Control("step", "step", near, kind="choice", options=STATIC_STEPS)]
+    static = menus + [
+        live[2],
+        Control("step", "step", near, kind=ControlKind.CHOICE, options=STATIC_STEPS),
+    ]
 
     @plotting.style.for_phone
     def draw(world, planner, sensor_range, step):

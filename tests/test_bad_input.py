@@ -21,6 +21,7 @@ or ``LIB_FAULTS`` and expected to fail (strictly: once it passes, its entry must
 """
 
 import dataclasses
+import enum
 import importlib
 import inspect
 import pkgutil
@@ -86,6 +87,7 @@ RECORD_INSTANCES = {
     "lib.bug.geometry.Geometry": lambda: SETUP.geometry,
     "lib.bug.geometry.Ring": lambda: SETUP.geometry.rings[0],
     "lib.bug.result.Recorder": lambda: bug.Recorder(SETUP.start),
+    "lib.bug.geometry.Setup": lambda: SETUP,
 }
 
 #: a valid value for each parameter name (a callable: a fresh value per call)
@@ -146,6 +148,8 @@ BASE = {
     "i": lambda: 2,
     "k": lambda: 1,
     "sensor_range": lambda: 1.0,
+    "ends": lambda: True,
+    "run": lambda: SETUP,
     # the planners' shared machinery (lib.bug.geometry, planners, result, sensor)
     "geo": lambda: SETUP.geometry,
     "rec": lambda: bug.Recorder(SETUP.start),
@@ -235,6 +239,11 @@ OVERRIDE = {
         "mode": lambda: bug.MOTION_TO_GOAL,
     },
     "lib.bug.result.Recorder.arrive": {"mode": lambda: bug.MOTION_TO_GOAL},
+    "lib.bug.result.vocabulary": {
+        "value": lambda: "blocked",
+        "kind": lambda: bug.Cause,
+        "name": lambda: "value",
+    },
     "lib.bug.sensor.cast_rays": {"x": lambda: np.array([1.0, 1.0])},
     "lib.bug.experiments.run_experiment": {"names": lambda: ["Bug2"]},
     "lib.bug.experiments.Experiment.less": {"a": lambda: "Bug2", "b": lambda: "TB R=1"},
@@ -256,6 +265,10 @@ OVERRIDE = {
     "lib.bug.checks.fast_point": {"name": lambda: "value"},
     "lib.bug.checks.points": {"name": lambda: "value"},
     "lib.bug.checks.sensor_range": {"value": lambda: 1.0},
+    "lib.bug.checks.world_array": {"name": lambda: "value"},
+    "lib.bug.checks.world_point": {"name": lambda: "value"},
+    "lib.bug.checks.world_positive": {"value": lambda: 0.5, "name": lambda: "value"},
+    "lib.bug.checks.world_range": {"value": lambda: 1.0},
 }
 
 #: the argument a message names where it is not the parameter's own name: a check of the bug
@@ -263,6 +276,7 @@ OVERRIDE = {
 NAMED_AS = {
     ("lib.bug.checks.seed", "value"): "seed",
     ("lib.bug.checks.sensor_range", "value"): "sensor_range",
+    ("lib.bug.checks.world_range", "value"): "sensor_range",
 }
 
 #: probes that fail because of lib.bug's own code, each "qualified name:parameter": the
@@ -310,8 +324,8 @@ def public_callables():
                 or ".".join(obj.__module__.split(".")[:2]) in DRAWING
             ):
                 continue
-            if inspect.isclass(obj) and issubclass(obj, BaseException):
-                continue
+            if inspect.isclass(obj) and issubclass(obj, BaseException | enum.Enum):
+                continue  # exceptions, and the vocabularies (their members are the values)
             found[_qualified(obj)] = obj
             if inspect.isclass(obj):
                 for attr, member in vars(obj).items():

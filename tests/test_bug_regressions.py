@@ -73,7 +73,7 @@ def test_a_step_too_short_for_the_budget_is_refused_stating_the_limit():
     world = bug.report_world()
     with pytest.raises(
         ValueError,
-        match=r"^step 0\.0001 needs at least 72112 steps .*"
+        match=r"^step and start and goal clash: step 0\.0001 needs at least 72112 steps .*"
         r"the limit is step >= 0\.000361",
     ):
         bug.tangent_bug(world.obstacles, world.start, world.goal, step=1e-4)
@@ -210,19 +210,21 @@ def test_a_range_of_one_step_is_a_range_sensor():
     assert bug.tangent_bug(CORNER_BOX, (0, 0), (10, 0), sensor_range=0.0).causes[0] == bug.BLOCKED
 
 
-def test_causes_are_stored_whole():
-    long_cause = "a cause of thirty-odd characters"
-    r = bug.BugResult(
-        np.array([[0.0, 0], [1, 0], [2, 0]]),
-        [bug.MOTION_TO_GOAL, bug.BOUNDARY_FOLLOWING],
-        "reached",
-        2,
-        [long_cause],
-    )
-    assert r.causes[0] == long_cause
-    assert r.count(long_cause) == 1
-    with pytest.raises(ValueError, match="^modes must be taken from"):
+def test_causes_are_members_of_the_vocabulary_checked_when_the_result_is_made():
+    path = np.array([[0.0, 0], [1, 0], [2, 0]])
+    modes = [bug.MOTION_TO_GOAL, bug.BOUNDARY_FOLLOWING]
+    r = bug.BugResult(path, modes, "reached", 2, ["local minimum"])
+    assert r.causes[0] is bug.Cause.LOCAL_MINIMUM
+    assert r.status is bug.Status.REACHED
+    assert r.count("local minimum") == 1
+    with pytest.raises(ValueError, match=r"^causes\[0\] must be one of"):
+        bug.BugResult(path, modes, "reached", 2, ["a cause of thirty-odd characters"])
+    with pytest.raises(ValueError, match=r"^modes\[0\] must be one of"):
         bug.BugResult(np.zeros((2, 2)), ["flying"], "reached", 1)
+    with pytest.raises(ValueError, match="^status must be one of"):
+        bug.BugResult(path, modes, "arrived", 2, ["blocked"])
+    with pytest.raises(TypeError, match="^cause must be a Cause"):
+        r.count(None)
 
 
 def test_a_local_minimum_away_from_the_boundary_heads_for_the_endpoint_not_the_goal():

@@ -15,7 +15,8 @@ meets their union. The rooms:
 - ``tangent``: ``tangent_bug``;
 - ``shortest``: ``shortest_path``, the yardstick;
 - ``registry``: ``PLANNERS``, ``SENSING_RANGES`` and ``run_planners``;
-- ``result``: ``BugResult``, ``Recorder`` and the causes of mode switches.
+- ``result``: ``BugResult``, ``Recorder`` and the vocabulary (StrEnums): ``Mode``, ``Cause``
+  (of a mode switch), ``Status`` (how a run ended), ``Phase`` (a planner's state within a mode).
 
 Everything public is re-exported here: ``from lib import bug; bug.tangent_bug(...)``.
 """
@@ -41,10 +42,13 @@ from lib.bug.result import (
     LEAVE_CONDITION,
     LOCAL_MINIMUM,
     LOOP_CLOSED,
-    MODES,
     MOTION_TO_GOAL,
     BugResult,
+    Cause,
+    Mode,
+    Phase,
     Recorder,
+    Status,
 )
 from lib.bug.sensor import cast_rays, endpoints, polygon_edges, ray_hits, sampled_scan, scan
 from lib.bug.shortest import ShortestPath, shortest_path
@@ -67,7 +71,6 @@ __all__ = [
     "LEAVE_CONDITION",
     "LOCAL_MINIMUM",
     "LOOP_CLOSED",
-    "MODES",
     "MOTION_TO_GOAL",
     "PLANNERS",
     "QUAD_SEGS",
@@ -75,11 +78,15 @@ __all__ = [
     "WORK_LIMIT",
     "WORLDS",
     "BugResult",
+    "Cause",
     "Geometry",
+    "Mode",
+    "Phase",
     "Recorder",
     "Ring",
     "Setup",
     "ShortestPath",
+    "Status",
     "World",
     "bug1",
     "bug2",

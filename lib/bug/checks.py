@@ -11,6 +11,8 @@ from lib import _checks
 
 __all__ = [
     "LIMIT",
+    "MAX_OBSTACLES",
+    "MAX_VERTICES",
     "array",
     "check_obstacles",
     "count",
@@ -25,27 +27,36 @@ __all__ = [
     "positive",
     "seed",
     "sensor_range",
+    "world_array",
+    "world_obstacles",
+    "world_point",
+    "world_positive",
+    "world_range",
 ]
 
 LIMIT = 1e6
-"""Largest magnitude of a coordinate or a length in a bug world (world units): beyond it the
-squares of the geometry would lose every digit or overflow."""
+"""Largest magnitude of a coordinate or a length of the sensor's functions (``scan``,
+``sampled_scan``, ``endpoints``, ``clearance``) and of the planners' shared machinery, in
+their units: beyond it the squares of the geometry would lose every digit or overflow. The
+planners and ``shortest_path`` work in units of their safety distance instead (``setup``):
+there the bound is ``SPAN`` safety distances, and a world of any size within lib's
+``MAX_MAGNITUDE`` is planned when its safety distance is large enough."""
 
 
-def _named(check, value, name, *args, **kwargs):
+def _named(check, value, name, *args, limit=LIMIT, **kwargs):
     """Run one of lib's checks; a number too large for a float is a ValueError naming ``name``
     (not the ``OverflowError`` of the cast)."""
     try:
         return check(value, name, *args, **kwargs)
     except OverflowError as exc:
         raise ValueError(
-            f"{name} must be within +-{LIMIT:g}, got a number too large for a float"
+            f"{name} must be within +-{limit:g}, got a number too large for a float"
         ) from exc
 
 
-def _bounded(x, name):
-    if np.any(np.abs(x) > LIMIT):
-        raise ValueError(f"{name} must be within +-{LIMIT:g}, got {np.max(np.abs(x)):g}")
+def _bounded(x, name, limit=LIMIT):
+    if np.any(np.abs(x) > limit):
+        raise ValueError(f"{name} must be within +-{limit:g}, got {np.max(np.abs(x)):g}")
     return x
 
 
@@ -69,11 +80,11 @@ def _no_bools(value, name):
         _no_bools(item, name)
 
 
-def array(value, name, **kwargs):
-    """A finite float array within +-LIMIT (lib's own check, ``finite_array``); booleans are
-    refused with a ``TypeError``."""
+def _array(value, name, limit, **kwargs):
+    """A finite float array within +-``limit`` (lib's own check, ``finite_array``); booleans
+    are refused with a ``TypeError``."""
     _no_bools(value, name)
-    return _bounded(_named(_checks.finite_array, value, name, **kwargs), name)
+    return _bounded(_named(_checks.finite_array, value, name, limit=limit, **kwargs), name, limit)
 
 
 def count(value, name, **kwargs):
@@ -81,9 +92,10 @@ def count(value, name, **kwargs):
     return _checks.count(value, name, **kwargs)
 
 
-def positive(value, name, *, allow_zero=False):
-    """A finite number > 0 (>= 0 with ``allow_zero``) and at most LIMIT."""
-    return float(_bounded(_named(_checks.positive, value, name, allow_zero=allow_zero), name))
+def _positive(value, name, limit, *, allow_zero=False):
+    """A finite number > 0 (>= 0 with ``allow_zero``) and at most ``limit``."""
+    x = _named(_checks.positive, value, name, allow_zero=allow_zero, limit=limit)
+    return float(_bounded(x, name, limit))
 
 
 def non_negative(value, name):
@@ -91,11 +103,11 @@ def non_negative(value, name):
     return positive(value, name, allow_zero=True)
 
 
-def point(value, name):
-    """A finite point of shape (2,) within +-LIMIT; booleans are refused with a
+def _point(value, name, limit):
+    """A finite point of shape (2,) within +-``limit``; booleans are refused with a
     ``TypeError``."""
     _no_bools(value, name)
-    return _bounded(_named(_checks.point, value, name, dim=2), name)
+    return _bounded(_named(_checks.point, value, name, dim=2, limit=limit), name, limit)
 
 
 def _number(value, name):
@@ -113,11 +125,11 @@ def _number(value, name):
         ) from exc
 
 
-def sensor_range(value):
-    """A range R >= 0: at most LIMIT, or ``inf`` (unlimited sensor)."""
+def _sensor_range(value, limit):
+    """A range R >= 0: at most ``limit``, or ``inf`` (unlimited sensor)."""
     x = _number(value, "sensor_range")
-    if np.isnan(x) or x < 0 or (np.isfinite(x) and x > LIMIT):
-        raise ValueError(f"sensor_range must be >= 0 and at most {LIMIT:g}, or inf, got {value!r}")
+    if np.isnan(x) or x < 0 or (np.isfinite(x) and x > limit):
+        raise ValueError(f"sensor_range must be >= 0 and at most {limit:g}, or inf, got {value!r}")
     return x
 
 
@@ -132,13 +144,37 @@ def seed(value):
     return int(value)
 
 
-def check_obstacles(obstacles):
-    """Return the obstacles as a tuple of read-only ``(k, 2)`` float arrays.
+MAX_OBSTACLES = 10_000
+"""Most obstacles a world may hold (each is a shapely polygon: its own cost)."""
 
-    Each obstacle must be a simple polygon: ``k >= 3`` finite vertices, non-zero area, no
-    self-intersection. The message of the ``ValueError`` names ``obstacles[i]``.
+MAX_VERTICES = 1_000_000
+"""Most obstacle vertices a world may hold in all."""
 
-    >>> [p.shape for p in check_obstacles([[(0, 0), (1, 0), (0, 1)]])]
+
+def _size(value):
+    """The number of entries of ``value`` without converting it (an array's, or a nested
+    sequence's, counted by its lengths), for a size check before any conversion; 0 when it
+    is no sequence (the conversion then names it)."""
+    if isinstance(value, np.ndarray):
+        return int(value.size)
+    if isinstance(value, str | bytes):
+        return 0
+    try:
+        return sum(_size(item) if np.ndim(item) else 1 for item in value)
+    except (TypeError, ValueError):
+        return 0
+
+
+def _obstacles(obstacles, limit):
+    """The obstacles as a tuple of read-only ``(k, 2)`` float arrays.
+
+    Each obstacle must be a simple polygon: ``k >= 3`` finite vertices within +-``limit``,
+    an area above 1e-12 times the square of its own size (the diagonal of its bounding box:
+    a sliver thinner than that has none), no self-intersection. At most ``MAX_OBSTACLES``
+    obstacles of ``MAX_VERTICES`` vertices in all, counted before any is converted. The
+    message of the ``ValueError`` names ``obstacles`` or ``obstacles[i]``.
+
+    >>> [p.shape for p in _obstacles([[(0, 0), (1, 0), (0, 1)]], LIMIT)]
     [(3, 2)]
     """
     if isinstance(obstacles, np.ndarray) and obstacles.ndim == 2:
@@ -149,14 +185,22 @@ def check_obstacles(obstacles):
         items = list(obstacles)
     except TypeError as exc:
         raise TypeError(f"obstacles must be a sequence of polygons, got {obstacles!r}") from exc
+    if len(items) > MAX_OBSTACLES:
+        raise ValueError(f"obstacles must be at most {MAX_OBSTACLES}, got {len(items)}")
+    total = sum(_size(v) for v in items)
+    if total > 2 * MAX_VERTICES:
+        raise ValueError(
+            f"obstacles must have at most {MAX_VERTICES} vertices in all, got {total // 2}"
+        )
     out = []
     for i, vertices in enumerate(items):
         name = f"obstacles[{i}]"
-        v = array(vertices, name)
+        v = _array(vertices, name, limit)
         if v.ndim != 2 or v.shape[1] != 2 or v.shape[0] < 3:
             raise ValueError(f"{name} must have shape (k, 2) with k >= 3, got shape {v.shape}")
         polygon = Polygon(v)
-        if polygon.area <= 1e-12:
+        size = float(np.hypot(*(v.max(axis=0) - v.min(axis=0))))
+        if polygon.area <= 1e-12 * size * size:
             raise ValueError(f"{name} has zero area")
         if not polygon.is_valid:
             raise ValueError(f"{name} is not a simple polygon (its edges intersect)")
@@ -237,3 +281,62 @@ def points(value, name):
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"{name} must have shape (k, 2), got shape {arr.shape}")
     return arr
+
+
+# ---------------------------------------------------------------- the public checks
+# within LIMIT (the sensor's functions, the planners' shared machinery), and within lib's
+# MAX_MAGNITUDE for the planners' own arguments (``setup`` scales them to units of the safety
+# distance, where LIMIT holds again)
+
+
+def array(value, name, **kwargs):
+    """A finite float array within +-LIMIT (lib's own check, ``finite_array``); booleans are
+    refused with a ``TypeError``."""
+    return _array(value, name, LIMIT, **kwargs)
+
+
+def positive(value, name, *, allow_zero=False):
+    """A finite number > 0 (>= 0 with ``allow_zero``) and at most LIMIT."""
+    return _positive(value, name, LIMIT, allow_zero=allow_zero)
+
+
+def point(value, name):
+    """A finite point of shape (2,) within +-LIMIT; booleans are refused with a
+    ``TypeError``."""
+    return _point(value, name, LIMIT)
+
+
+def sensor_range(value):
+    """A range R >= 0: at most LIMIT, or ``inf`` (unlimited sensor)."""
+    return _sensor_range(value, LIMIT)
+
+
+def check_obstacles(obstacles):
+    """Return the obstacles as a tuple of read-only ``(k, 2)`` float arrays within +-LIMIT
+    (``world_obstacles`` for the rules)."""
+    return _obstacles(obstacles, LIMIT)
+
+
+def world_array(value, name, **kwargs):
+    """``array`` within lib's ``MAX_MAGNITUDE`` instead of LIMIT: a planner's argument."""
+    return _array(value, name, _checks.MAX_MAGNITUDE, **kwargs)
+
+
+def world_positive(value, name, *, allow_zero=False):
+    """``positive`` within lib's ``MAX_MAGNITUDE``: a planner's length."""
+    return _positive(value, name, _checks.MAX_MAGNITUDE, allow_zero=allow_zero)
+
+
+def world_point(value, name):
+    """``point`` within lib's ``MAX_MAGNITUDE``: a planner's start or goal."""
+    return _point(value, name, _checks.MAX_MAGNITUDE)
+
+
+def world_range(value):
+    """``sensor_range`` within lib's ``MAX_MAGNITUDE``: a planner's range."""
+    return _sensor_range(value, _checks.MAX_MAGNITUDE)
+
+
+def world_obstacles(obstacles):
+    """``check_obstacles`` within lib's ``MAX_MAGNITUDE``: a planner's obstacles."""
+    return _obstacles(obstacles, _checks.MAX_MAGNITUDE)

@@ -26,9 +26,13 @@ from lib.bug.checks import (
     fast_number,
     fast_point,
     fast_positive,
-    point,
     points,
     positive,
+    world_array,
+    world_obstacles,
+    world_point,
+    world_positive,
+    world_range,
 )
 from lib.bug.checks import sensor_range as check_range
 from lib.bug.sensor import polygon_edges
@@ -129,7 +133,7 @@ class Ring:
         """Arc length of the ring point nearest to ``p``, and the distance to it."""
         p = fast_point(p, "p")
         t, dist = segment_projection(self.coords[:-1], self.coords[1:], p)
-        j = int(np.argmin(dist))
+        j = _first_nearest(dist, self.length)
         return float(np.mod(self.cum[j] + t[j] * self.seg[j], self.length)), float(dist[j])
 
     def walk(self, s, ds):
@@ -159,6 +163,10 @@ class Ring:
 class Geometry:
     """The obstacles, their union, the grown obstacles and their boundary rings.
 
+    Its tolerances (``EPS`` and the like) are lengths tuned for a safety distance near
+    ``USUAL["safety"]``: the planners build it through ``setup``, which scales the world to
+    units of ``safety / 0.1`` first.
+
     Attributes
     ----------
     obstacles : tuple of (k, 2) arrays
@@ -169,6 +177,7 @@ class Geometry:
     ring_edges : ndarray (E, 2, 2), with ``edge_ring`` (E,) the ring of each edge,
         ``edge_start`` and ``edge_offset`` (E, 2) each edge's start and its offset to its end,
         and ``ring_slices`` the slice of the edges of each ring (they are consecutive)
+    span : float, the diagonal of the grown obstacles' bounding box (0 without any)
     vertices : ndarray (V, 2), the convex vertices of the rings (they bulge into free space),
         with ``before``, ``after`` (V, 2) their ring neighbours, ``vertex_ring`` (V,) and
         ``vertex_pos`` (V,) their ring and their place in it
@@ -198,6 +207,8 @@ class Geometry:
             self.rings.append(Ring(np.asarray(comp.exterior.coords), i))
             self.rings.extend(Ring(np.asarray(hole.coords), i) for hole in comp.interiors)
         self.floor = safety - clearance_tolerance(safety) - 1e-12
+        lo, hi = (region.bounds[:2], region.bounds[2:]) if parts else ((0, 0), (0, 0))
+        self.span = float(np.hypot(hi[0] - lo[0], hi[1] - lo[1]))  # the grown obstacles' size
         sizes = [len(r.seg) for r in self.rings]
         if self.rings:
             self.ring_edges = np.concatenate(
@@ -336,7 +347,7 @@ class Geometry:
             raise ValueError("p has no nearest ring: the world has no obstacles")
         a, b = self.ring_edges[:, 0], self.ring_edges[:, 1]
         t, dist = segment_projection(a, b, p)
-        k = int(np.argmin(dist))
+        k = _first_nearest(dist, self.span)
         i = int(self.edge_ring[k])
         ring = self.rings[i]
         j = int(self.edge_pos[k])
@@ -437,6 +448,14 @@ class Geometry:
         return bool(self.rings) and self.nearest_ring(p)[2] <= tol
 
 
+def _first_nearest(dist, length):
+    """The first index of the smallest of ``dist``, counting as equal the distances within
+    1e-12 ``length`` of it: a tie (a symmetric world's two nearest points) is broken by the
+    order of the edges, never by the rounding of the coordinates, so a world in other units
+    picks the same point."""
+    return int(np.flatnonzero(dist <= dist.min() + 1e-12 * length)[0])
+
+
 def _edge_index(edges, n):
     """``edges`` as a 1-D array of edge indices within ``[0, n)``."""
     try:
@@ -478,18 +497,21 @@ def safety_rings(obstacles, safety):
     >>> [r.shape[1] for r in safety_rings([[(0, 0), (1, 0), (0, 1)]], 0.1)]
     [2]
     """
-    geo = Geometry(check_obstacles(obstacles), positive(safety, "safety"))
-    return [ring.coords.copy() for ring in geo.rings]
+    obstacles = world_obstacles(obstacles)
+    safety = world_positive(safety, "safety")
+    run = setup(obstacles, np.zeros(2), np.zeros(2), safety, safety, 1, budget=False, ends=False)
+    return [run.world(ring.coords) for ring in run.geometry.rings]
 
 
 def clearance(path, obstacles):
-    """Smallest distance from a polyline ``path`` (N, 2) to the obstacles (inf without any).
+    """Smallest distance from a polyline ``path`` (N, 2) to the obstacles (inf without any),
+    for lengths of any size within lib's ``MAX_MAGNITUDE`` (shapely's exact distance).
 
     >>> clearance([(0, 0), (2, 0)], [[(0.5, 1), (1.5, 1), (1, 2)]])
     1.0
     """
-    path = array(path, "path")
-    obstacles = check_obstacles(obstacles)
+    path = world_array(path, "path")
+    obstacles = world_obstacles(obstacles)
     if path.ndim != 2 or path.shape[1] != 2 or len(path) < 1:
         raise ValueError(f"path must have shape (N, 2) with N >= 1, got shape {path.shape}")
     if not obstacles:
@@ -501,8 +523,11 @@ def clearance(path, obstacles):
 
 @dataclass(frozen=True, eq=False)
 class Setup:
-    """A planner's checked arguments: the ``geometry``, ``start`` and ``goal`` (2,),
-    ``step``, ``safety`` and ``max_steps``."""
+    """A planner's checked arguments, in units of ``unit`` world units (the safety distance
+    over ``USUAL["safety"]``, so that the planners' own tolerances are relative to it): the
+    ``geometry`` of the scaled obstacles, ``start`` and ``goal`` (2,), ``step``, ``safety``,
+    ``max_steps`` and ``sensor_range``; ``world_start`` and ``world_goal`` are start and goal
+    as given (the ends of every path). With the usual safety 0.1, ``unit`` is exactly 1."""
 
     geometry: Geometry
     start: np.ndarray
@@ -510,6 +535,21 @@ class Setup:
     step: float
     safety: float
     max_steps: int
+    unit: float = 1.0
+    sensor_range: float = np.inf
+    world_start: np.ndarray = None
+    world_goal: np.ndarray = None
+
+    def world(self, pts):
+        """Points ``pts`` (k, 2) of the scaled problem in world units."""
+        return points(pts, "pts") * self.unit
+
+
+SPAN = 2e6
+"""A planner's world (the obstacles' vertices, start and goal) lies within +-``SPAN`` safety
+distances of the origin: its lengths are then scaled to units of ``safety / 0.1`` and stay
+within the geometry's ``LIMIT``, where the planners' tolerances (1e-9 and so on, 1e-8
+safety) are far above the rounding of the coordinates."""
 
 
 GEOMETRIES = 8
@@ -534,8 +574,27 @@ def _geometry(obstacles, safety):
     return geo
 
 
-def setup(obstacles, start, goal, step, safety, max_steps, *, budget=True):
-    """Check a planner's arguments and its work budget; return them as a ``Setup``.
+def setup(
+    obstacles,
+    start,
+    goal,
+    step,
+    safety,
+    max_steps,
+    *,
+    budget=True,
+    sensor_range=np.inf,
+    ends=True,
+):
+    """Check a planner's arguments and its work budget; return them as a ``Setup`` in units
+    of ``safety / 0.1``.
+
+    Every length (coordinates, ``step``, ``safety``, ``sensor_range``) may have any size
+    within lib's ``MAX_MAGNITUDE``: the problem is scaled to units of ``safety / 0.1``, so
+    the same world in other units gives the same verdicts and the answers in those units.
+    Its coordinates must lie within +-``SPAN`` safety distances (the ``ValueError`` names
+    the argument that reaches farthest and ``safety``, and gives the smallest safety
+    distance the world allows).
 
     ``step`` may not exceed ``safety``: a longer step could walk past the boundary points
     where a planner's leaving rule holds, and no planner here can honour it. The straight
@@ -545,13 +604,18 @@ def setup(obstacles, start, goal, step, safety, max_steps, *, budget=True):
     fault raises a ``ValueError`` whose message starts with the name of the argument to
     change; where two clash (a step longer than the safety distance, a step too short for
     ``max_steps``), it names the one farther from the planners' defaults (``USUAL``).
+    ``ends=False`` skips the check that start and goal keep the safety distance (for
+    ``safety_rings``, which has neither).
     """
+    if not isinstance(ends, bool | np.bool_):
+        raise TypeError(f"ends must be True or False, got {ends!r:.80}")
     if not isinstance(budget, bool | np.bool_):
         raise TypeError(f"budget must be True or False, got {budget!r:.80}")
-    obstacles = check_obstacles(obstacles)
-    start, goal = point(start, "start"), point(goal, "goal")
-    step = positive(step, "step")
-    safety = positive(safety, "safety")
+    obstacles = world_obstacles(obstacles)
+    start, goal = world_point(start, "start"), world_point(goal, "goal")
+    step = world_positive(step, "step")
+    safety = world_positive(safety, "safety")
+    sensor_range = world_range(sensor_range)
     max_steps = count(max_steps, "max_steps", minimum=1, maximum=1_000_000)
     if budget and step > safety and blame({"step": step, "safety": safety}, USUAL) == "safety":
         raise ValueError(f"safety must be at least the step {step}, got {safety}")
@@ -565,24 +629,40 @@ def setup(obstacles, start, goal, step, safety, max_steps, *, budget=True):
         and blame({"step": step, "max_steps": max_steps}, USUAL) == "max_steps"
     ):
         raise ValueError(
-            f"max_steps must be at least the {needed:.0f} steps of length {step} "
-            f"from start to goal, got {max_steps}"
+            f"max_steps and start and goal clash: the {needed:.0f} steps of length {step} "
+            f"from start to goal are more than max_steps={max_steps}: the limit is "
+            f"max_steps >= {np.ceil(needed):.0f}"
         )
     if budget and needed > max_steps:
         raise ValueError(
-            f"step {step} needs at least {np.ceil(needed):.0f} steps "
-            f"from start to goal, more than max_steps={max_steps}: the limit is "
+            f"step and start and goal clash: step {step} needs at least {np.ceil(needed):.0f} "
+            f"steps from start to goal, more than max_steps={max_steps}: the limit is "
             f"step >= {straight / max_steps:.3g}"
         )
-    geo = _geometry(obstacles, safety)
+    reaches = {"start": float(np.abs(start).max()), "goal": float(np.abs(goal).max())}
+    reaches["obstacles"] = max((float(np.abs(v).max()) for v in obstacles), default=0.0)
+    who = max(reaches, key=reaches.get)
+    if reaches[who] > SPAN * safety:
+        raise ValueError(
+            f"{who} and safety clash: {who} reaches {reaches[who]:.3g}, more than {SPAN:g} "
+            f"safety distances from the origin: the limit is safety >= "
+            f"{reaches[who] / SPAN:.3g}, got {safety:g}"
+        )
+    unit = safety / USUAL["safety"]  # exactly 1.0 for the usual safety
+    scaled = tuple(v / unit for v in obstacles) if unit != 1.0 else obstacles
+    s_start, s_goal, s_step, s_safety = start / unit, goal / unit, step / unit, safety / unit
+    # a range beyond LIMIT scaled units is longer than any distance in the world (at most
+    # 2 sqrt(2) SPAN safety distances, 5.7e5 units): unlimited
+    s_range = sensor_range / unit if sensor_range / unit <= LIMIT else np.inf
+    geo = _geometry(scaled, s_safety)
     if budget and max_steps * max(geo.size, 1) > WORK_LIMIT:
         raise ValueError(
             f"max_steps {max_steps} times the {geo.size} vertices of the grown "
             f"obstacles exceeds the work limit {WORK_LIMIT}: the limit is "
             f"max_steps <= {WORK_LIMIT // max(geo.size, 1)}"
         )
-    for name, p in (("start", start), ("goal", goal)):
-        gap = geo.union.distance(Point(p)) if obstacles else np.inf
+    for name, p, q in (("start", start, s_start), ("goal", goal, s_goal))[: 2 if ends else 0]:
+        gap = geo.union.distance(Point(q)) * unit if obstacles else np.inf
         if 0 < gap < safety and safety > USUAL["safety"]:
             raise ValueError(
                 f"safety {safety} must be less than the distance {gap:.3g} of "
@@ -593,4 +673,6 @@ def setup(obstacles, start, goal, step, safety, max_steps, *, budget=True):
                 f"{name} {p.tolist()} lies inside an obstacle or closer than the "
                 f"safety distance {safety} to one"
             )
-    return Setup(geo, start, goal, step, safety, max_steps)
+    for v in (start, goal):
+        v.setflags(write=False)
+    return Setup(geo, s_start, s_goal, s_step, s_safety, max_steps, unit, s_range, start, goal)

@@ -32,7 +32,9 @@ from lib.bug.result import (
     LEAVE_CONDITION,
     LOOP_CLOSED,
     MOTION_TO_GOAL,
+    Phase,
     Recorder,
+    Status,
 )
 
 
@@ -135,20 +137,20 @@ def bug1(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
     run = setup(obstacles, start, goal, step, safety, max_steps)
     geo, goal, step = run.geometry, run.goal, run.step
     rec = Recorder(run.start)
-    phase, ring, s, travelled, remaining, direction = "goal", None, 0.0, 0.0, 0.0, 1
+    phase, ring, s, travelled, remaining, direction = Phase.TOWARD_GOAL, None, 0.0, 0.0, 0.0, 1
     for n in range(1, run.max_steps + 1):
         if goal_in_reach(geo, rec.x, goal, step):
-            rec.arrive(goal, MOTION_TO_GOAL if phase == "goal" else BOUNDARY_FOLLOWING)
-            return rec.result("reached", n)
-        if phase == "goal":
-            if straight_step(geo, rec, goal, step, MOTION_TO_GOAL):
+            rec.arrive(goal, phase.mode)
+            return rec.result(Status.REACHED, n, run)
+        if phase == Phase.TOWARD_GOAL:
+            if straight_step(geo, rec, goal, step, phase.mode):
                 i, s, _ = geo.nearest_ring(rec.x)
                 ring = geo.rings[i]
-                s_hit, travelled, phase = s, 0.0, "loop"
+                s_hit, travelled, phase = s, 0.0, Phase.LOOP
                 way = direction_rule(ring, s, goal - rec.x)
                 rec.switch(BLOCKED)
             continue
-        if phase == "loop":
+        if phase == Phase.LOOP:
             ds = min(step, ring.length - travelled)
             pts, s = ring.walk(s, way * ds)
             rec.add(pts, BOUNDARY_FOLLOWING)
@@ -159,9 +161,9 @@ def bug1(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
                 forward = np.mod(s_best - s_hit, ring.length)
                 direction = 1 if forward <= ring.length / 2 else -1
                 remaining = forward if direction == 1 else ring.length - forward
-                phase = "return"
+                phase = Phase.RETURN
             continue
-        # phase == "return": the shorter way back to the point closest to the goal
+        # Phase.RETURN: the shorter way back to the point closest to the goal
         if remaining > EPS:
             ds = min(step, remaining)
             pts, s = ring.walk(s, direction * ds)
@@ -169,10 +171,10 @@ def bug1(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
             remaining -= ds
             continue
         if not can_move_toward(geo, rec.x, goal, step):
-            return rec.result("unreachable", n)
+            return rec.result(Status.UNREACHABLE, n, run)
         rec.switch(LOOP_CLOSED)
-        phase = "goal"
-    return rec.result("step limit", run.max_steps)
+        phase = Phase.TOWARD_GOAL
+    return rec.result(Status.STEP_LIMIT, run.max_steps, run)
 
 
 def bug2(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
@@ -201,7 +203,7 @@ def bug2(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
     for n in range(1, run.max_steps + 1):
         if goal_in_reach(geo, rec.x, goal, step):
             rec.arrive(goal, BOUNDARY_FOLLOWING if following else MOTION_TO_GOAL)
-            return rec.result("reached", n)
+            return rec.result(Status.REACHED, n, run)
         if not following:
             if straight_step(geo, rec, goal, step, MOTION_TO_GOAL):
                 i, s, _ = geo.nearest_ring(rec.x)
@@ -229,11 +231,11 @@ def bug2(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
             rec.add(pts, BOUNDARY_FOLLOWING)
             s, travelled = s_new, travelled + ds
             if travelled >= ring.length - EPS:
-                return rec.result("unreachable", n)
+                return rec.result(Status.UNREACHABLE, n, run)
             continue
         upto = walked.project(Point(leave))
         keep = [p for p in pts if walked.project(Point(p)) < upto - EPS]
         rec.add(np.vstack(keep + [leave]) if keep else leave, BOUNDARY_FOLLOWING)
         rec.switch(LEAVE_CONDITION)
         following = False
-    return rec.result("step limit", run.max_steps)
+    return rec.result(Status.STEP_LIMIT, run.max_steps, run)

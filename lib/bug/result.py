@@ -1,40 +1,109 @@
 """What a planner did: the path, the mode of each segment, and each mode switch with its cause."""
 
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 import numpy as np
 
-from lib._checks import choice, count, frozen
-from lib.bug.checks import fast_point, point, points
-from lib.bug.geometry import EPS
-
-MOTION_TO_GOAL = "motion-to-goal"
-BOUNDARY_FOLLOWING = "boundary-following"
-
-LOCAL_MINIMUM = "local minimum"
-"""Tangent Bug: the heuristic d(x, O_i) + d(O_i, goal) stopped decreasing."""
-BLOCKED = "blocked"
-"""A straight step toward the goal met the safety boundary (Bug1, Bug2; Tangent Bug with no
-endpoint in view)."""
-LEAVE_CONDITION = "leave condition"
-"""Tangent Bug: d_reach < d_followed; Bug2: back on the m-line, closer to the goal."""
-LOOP_CLOSED = "loop closed"
-"""Bug1: once round the obstacle and back to its point closest to the goal."""
-CAUSES = (LOCAL_MINIMUM, BLOCKED, LEAVE_CONDITION, LOOP_CLOSED)
+from lib._checks import count, frozen
+from lib.bug.checks import fast_point, instance, point, points
+from lib.bug.geometry import EPS, Setup
 
 
-MODES = (MOTION_TO_GOAL, BOUNDARY_FOLLOWING)
+class Mode(StrEnum):
+    """The two modes of every Bug planner: what each path segment does."""
+
+    MOTION_TO_GOAL = "motion-to-goal"
+    BOUNDARY_FOLLOWING = "boundary-following"
 
 
-def _labels(values, name, allowed=None):
-    """A read-only object array of strings (never cut short), each in ``allowed``."""
-    arr = np.empty(len(values), dtype=object)
-    arr[:] = [v if isinstance(v, str) else str(v) for v in values]
-    if allowed is not None and not set(arr.tolist()) <= set(allowed):
-        raise ValueError(
-            f"{name} must be taken from {list(allowed)}, got "
-            f"{sorted(set(arr.tolist()) - set(allowed))}"
+class Cause(StrEnum):
+    """Why a planner switched mode."""
+
+    LOCAL_MINIMUM = "local minimum"
+    """Tangent Bug: the heuristic d(x, O_i) + d(O_i, goal) stopped decreasing."""
+    BLOCKED = "blocked"
+    """A straight step toward the goal met the safety boundary (Bug1, Bug2; Tangent Bug with
+    no endpoint in view)."""
+    LEAVE_CONDITION = "leave condition"
+    """Tangent Bug: d_reach < d_followed; Bug2: back on the m-line, closer to the goal than
+    the hit point."""
+    LOOP_CLOSED = "loop closed"
+    """Bug1: once round the obstacle and back to its point closest to the goal."""
+
+
+class Status(StrEnum):
+    """How a run (or the shortest-path search) ended."""
+
+    REACHED = "reached"
+    UNREACHABLE = "unreachable"
+    STEP_LIMIT = "step limit"
+    """The run used ``max_steps`` steps without reaching the goal or proving it
+    unreachable (never the shortest path's answer)."""
+
+
+class Phase(StrEnum):
+    """What a planner is doing within its mode (the states of its loop); ``mode`` is the
+    mode of the path segments it adds. One phase, one name: Tangent Bug's motion to goal is
+    ``TOWARD_GOAL``, its walk along a ring ``FOLLOWING``."""
+
+    TOWARD_GOAL = "toward goal"
+    """Straight toward the goal (Bug1, Bug2) or toward the best endpoint (Tangent Bug)."""
+    LEAVING = "leaving"
+    """Tangent Bug: toward the point that met the leaving rule."""
+    APPROACH = "approach"
+    """Tangent Bug: a local minimum away from the boundary; toward the endpoint it was
+    steering to, until the boundary is met."""
+    FOLLOWING = "following"
+    """Along a grown ring (Tangent Bug, Bug2)."""
+    LOOP = "loop"
+    """Bug1: once round the ring from the hit point."""
+    RETURN = "return"
+    """Bug1: the shorter way back to the ring point closest to the goal."""
+
+    @property
+    def mode(self):
+        """The ``Mode`` of the path segments added in this phase."""
+        toward = (Phase.TOWARD_GOAL, Phase.LEAVING)
+        return Mode.MOTION_TO_GOAL if self in toward else Mode.BOUNDARY_FOLLOWING
+
+
+# the members under their own names, as chapter 5 and the panels read them
+MOTION_TO_GOAL = Mode.MOTION_TO_GOAL
+BOUNDARY_FOLLOWING = Mode.BOUNDARY_FOLLOWING
+LOCAL_MINIMUM = Cause.LOCAL_MINIMUM
+BLOCKED = Cause.BLOCKED
+LEAVE_CONDITION = Cause.LEAVE_CONDITION
+LOOP_CLOSED = Cause.LOOP_CLOSED
+CAUSES = tuple(Cause)
+
+
+def vocabulary(value, kind, name):
+    """``value`` as a member of the StrEnum ``kind`` (a member, or its string); ``TypeError``
+    for a value that is no string, ``ValueError`` listing the members for an unknown one,
+    both naming ``name``."""
+    if type(value) is kind:  # the planners pass members: no further check
+        return value
+    if not (isinstance(kind, type) and issubclass(kind, StrEnum)):
+        raise TypeError(f"kind must be a StrEnum class, got {kind!r:.80}")
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a string, got {name!r:.80}")
+    if not isinstance(value, str):
+        raise TypeError(
+            f"{name} must be a {kind.__name__}, one of {[str(m) for m in kind]}, got {value!r:.80}"
         )
+    try:
+        return kind(value)
+    except ValueError:
+        raise ValueError(
+            f"{name} must be one of {[str(m) for m in kind]}, got {value!r:.80}"
+        ) from None
+
+
+def _labels(values, name, kind):
+    """A read-only object array of ``kind`` members (never cut short)."""
+    arr = np.empty(len(values), dtype=object)
+    arr[:] = [vocabulary(v, kind, f"{name}[{i}]") for i, v in enumerate(values)]
     return frozen(arr)
 
 
@@ -47,27 +116,32 @@ class BugResult:
     path : ndarray, shape (N, 2)
         The points visited, start first (the goal last when reached). Boundary following
         contributes the grown ring's vertices it passes, so N exceeds ``steps``.
-    modes : ndarray of str (object), shape (N - 1,)
-        The mode of each path segment ``path[i] -> path[i + 1]``: ``"motion-to-goal"`` or
-        ``"boundary-following"``.
-    status : str
-        ``"reached"``, ``"unreachable"`` or ``"step limit"``.
+    modes : ndarray of Mode (object), shape (N - 1,)
+        The mode of each path segment ``path[i] -> path[i + 1]``: ``Mode.MOTION_TO_GOAL``
+        (``"motion-to-goal"``) or ``Mode.BOUNDARY_FOLLOWING`` (``"boundary-following"``).
+    status : Status
+        ``Status.REACHED``, ``UNREACHABLE`` or ``STEP_LIMIT`` (a StrEnum: each equals its
+        string, ``"reached"``, ``"unreachable"``, ``"step limit"``).
     steps : int
         Iterations used (each moves the robot at most ``step``; ``max_steps`` at most).
-    causes : ndarray of str (object), shape (s,)
-        Why each mode switch happened, one of ``CAUSES``, in the order of ``switches``.
+    causes : ndarray of Cause (object), shape (s,)
+        Why each mode switch happened, in the order of ``switches``.
+
+    Each label is checked when the result is made: a string that names no member raises
+    ``ValueError`` naming the field.
     """
 
     path: np.ndarray
     modes: np.ndarray
-    status: str
+    status: Status
     steps: int
     causes: np.ndarray = field(default=())
 
     def __post_init__(self):
         object.__setattr__(self, "path", frozen(np.asarray(self.path, dtype=float)))
-        object.__setattr__(self, "modes", _labels(list(self.modes), "modes", MODES))
-        object.__setattr__(self, "causes", _labels(list(self.causes), "causes"))
+        object.__setattr__(self, "status", vocabulary(self.status, Status, "status"))
+        object.__setattr__(self, "modes", _labels(list(self.modes), "modes", Mode))
+        object.__setattr__(self, "causes", _labels(list(self.causes), "causes", Cause))
         if self.path.ndim != 2 or self.path.shape[1] != 2 or len(self.path) < 1:
             raise ValueError(f"path must have shape (N, 2), got shape {self.path.shape}")
         if self.modes.shape != (len(self.path) - 1,):
@@ -83,7 +157,7 @@ class BugResult:
     @property
     def reached(self):
         """True when the goal was reached."""
-        return self.status == "reached"
+        return self.status == Status.REACHED
 
     @property
     def length(self):
@@ -105,8 +179,7 @@ class BugResult:
 
     def count(self, cause):
         """How many switches had this cause."""
-        if not isinstance(cause, str):
-            raise TypeError(f"cause must be a string, one of {list(CAUSES)}, got {cause!r:.80}")
+        cause = vocabulary(cause, Cause, "cause")
         return int(np.sum(self.causes == cause))
 
     def upto(self, i):
@@ -138,13 +211,12 @@ class Recorder:
 
     def switch(self, cause):
         """The next point added in a new mode switched for ``cause``."""
-        self.cause = cause
+        self.cause = vocabulary(cause, Cause, "cause")
 
     def add(self, pts, mode):
         """Add the points ``pts`` ((k, 2) or one (2,)) reached in ``mode``."""
         pts = points(pts, "pts")
-        if not (type(mode) is str and mode in MODES):  # the planners pass one of MODES
-            mode = choice(mode, "mode", MODES)
+        mode = vocabulary(mode, Mode, "mode")
         for p in pts:
             gap = p - self.points[-1]
             if np.sqrt(gap.dot(gap)) > EPS:  # np.linalg.norm's own sum, without its checks
@@ -159,5 +231,15 @@ class Recorder:
         self.add(goal, mode)
         self.points[-1] = np.array(goal, dtype=float)
 
-    def result(self, status, steps):
-        return BugResult(np.array(self.points), self.modes, status, steps, self.causes)
+    def result(self, status, steps, run=None):
+        """The ``BugResult`` of the points recorded, with ``status`` and ``steps``; with the
+        ``Setup`` ``run`` of a scaled problem, the path in world units, from its start as
+        given (and to its goal as given, when reached)."""
+        path = np.array(self.points)
+        if run is not None:
+            run = instance(run, Setup, "run")
+            path = run.world(path)
+            path[0] = run.world_start
+            if vocabulary(status, Status, "status") == Status.REACHED:
+                path[-1] = run.world_goal
+        return BugResult(path, self.modes, status, steps, self.causes)

@@ -14,23 +14,39 @@ from dataclasses import dataclass
 import numpy as np
 
 from lib._checks import frozen
-from lib.bug.checks import positive
+from lib.bug.checks import world_positive
 from lib.bug.geometry import setup
+from lib.bug.result import Status, vocabulary
 from lib.bug.sensor import CHUNK
 
 
 @dataclass(frozen=True, eq=False)
 class ShortestPath:
-    """The shortest safe path: ``path`` (N, 2), read-only, and ``status`` (``"reached"``, or
-    ``"unreachable"`` with an empty path when no safe path exists)."""
+    """The shortest safe path: ``path`` (N, 2), read-only, and ``status``, a ``Status``
+    (``REACHED``, or ``UNREACHABLE`` with an empty path when no safe path exists), checked
+    when the result is made."""
 
     path: np.ndarray
-    status: str
+    status: Status
+
+    def __post_init__(self):
+        object.__setattr__(self, "path", frozen(np.asarray(self.path, dtype=float)))
+        status = vocabulary(self.status, Status, "status")
+        if status == Status.STEP_LIMIT:
+            raise ValueError("status must be reached or unreachable: the search has no step limit")
+        object.__setattr__(self, "status", status)
+        if self.path.ndim != 2 or self.path.shape[1] != 2:
+            raise ValueError(f"path must have shape (N, 2), got shape {self.path.shape}")
+        if (len(self.path) >= 2) != (status == Status.REACHED):
+            raise ValueError(
+                f"path must hold at least two points when the goal is reached and none "
+                f"otherwise, got {len(self.path)} for {status}"
+            )
 
     @property
     def reached(self):
         """True when a safe path exists."""
-        return self.status == "reached"
+        return self.status == Status.REACHED
 
     @property
     def length(self):
@@ -126,13 +142,13 @@ def shortest_path(obstacles, start, goal, *, safety=0.1):
     >>> r.status, round(r.length, 2)
     ('reached', 11.95)
     """
-    safety = positive(safety, "safety")
+    safety = world_positive(safety, "safety")
     run = setup(obstacles, start, goal, safety, safety, 1, budget=False)
     geo = run.geometry
     ends = np.stack([run.start, run.goal])
     n = len(geo.vertices)
     if n == 0:
-        return ShortestPath(frozen(ends), "reached")
+        return ShortestPath(frozen(np.stack([run.world_start, run.world_goal])), Status.REACHED)
     # scipy's graphs cost more to import than all of the rest of lib: only the search needs them
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import dijkstra
@@ -142,8 +158,10 @@ def shortest_path(obstacles, start, goal, *, safety=0.1):
     graph = coo_matrix((weight, (pairs[:, 0], pairs[:, 1])), shape=(n + 2, n + 2)).tocsr()
     dist, pred = dijkstra(graph, directed=False, indices=n, return_predecessors=True)
     if not np.isfinite(dist[n + 1]):
-        return ShortestPath(frozen(np.zeros((0, 2))), "unreachable")
+        return ShortestPath(frozen(np.zeros((0, 2))), Status.UNREACHABLE)
     route = [n + 1]
     while route[-1] != n:
         route.append(int(pred[route[-1]]))
-    return ShortestPath(frozen(nodes[route[::-1]]), "reached")
+    path = run.world(nodes[route[::-1]])
+    path[0], path[-1] = run.world_start, run.world_goal
+    return ShortestPath(frozen(path), Status.REACHED)

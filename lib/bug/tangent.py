@@ -8,10 +8,10 @@ sampled by rays.
 """
 
 import math
+from enum import StrEnum
 
 import numpy as np
 
-from lib.bug.checks import sensor_range as check_range
 from lib.bug.geometry import EPS, nearest_on_polyline, setup
 from lib.bug.planners import direction_rule, goal_in_reach
 from lib.bug.result import (
@@ -20,13 +20,27 @@ from lib.bug.result import (
     LEAVE_CONDITION,
     LOCAL_MINIMUM,
     MOTION_TO_GOAL,
+    Phase,
     Recorder,
+    Status,
 )
 from lib.bug.sensor import ray_hits
 
 H_TOL = 1e-8
 """The heuristic counts as increasing when it grows by more than this (world units): the
 rounding of the geometry, far below any step."""
+
+
+class Aim(StrEnum):
+    """What one step of motion to goal heads for."""
+
+    GOAL = "goal"
+    """The goal itself: the segment toward it is free within R."""
+    ENDPOINT = "endpoint"
+    """The endpoint O_i with the smallest heuristic."""
+    NOTHING = "nothing in view"
+    """No endpoint in view: straight toward the goal until the boundary stops it."""
+
 
 BATCH = 16
 """Candidates checked for clear sight at a time, nearest (by the ordering at hand) first."""
@@ -48,15 +62,16 @@ def _row_norms(p):
 class _Robot:
     """The state of one Tangent Bug run; ``tangent_bug`` drives it step by step.
 
-    ``mode`` is one of "goal" (motion to goal), "approach" (a local minimum away from the
-    boundary: boundary following heads for the endpoint it was steering to), "follow" (on the
-    ring) and "leave" (after the leaving rule, toward the point that met it).
+    ``phase`` is a ``Phase``: ``TOWARD_GOAL`` (motion to goal), ``APPROACH`` (a local minimum
+    away from the boundary: boundary following heads for the endpoint it was steering to),
+    ``FOLLOWING`` (on the ring) or ``LEAVING`` (after the leaving rule, toward the point that
+    met it); ``phase.mode`` is the mode of the segments it adds.
     """
 
     def __init__(self, run, sensor_range):
         self.geo, self.goal, self.step, self.R = run.geometry, run.goal, run.step, sensor_range
         self.rec = Recorder(run.start)
-        self.mode = "goal"
+        self.phase = Phase.TOWARD_GOAL
         self.h_prev = np.inf
         self.target, self.target_ring = None, -1
         self.side = 0  # the side of the goal line where the endpoints of target_ring are taken
@@ -194,24 +209,24 @@ class _Robot:
 
     # ------------------------------------------------------------------ motion to goal
     def choose(self, x, remaining):
-        """What motion to goal heads for from ``x``: (kind, target, h, ring, a) with kind
-        "goal" (free within R; ``a`` the distance to go this step, stopping where an obstacle
-        comes into range on that segment), "endpoint" (the best O_i) or "nothing" (no
-        endpoint in view: straight toward the goal)."""
+        """What motion to goal heads for from ``x``: (kind, target, h, ring, a) with kind an
+        ``Aim``: ``GOAL`` (free within R; ``a`` the distance to go this step, stopping where an
+        obstacle comes into range on that segment), ``ENDPOINT`` (the best O_i) or ``NOTHING``
+        (no endpoint in view: straight toward the goal)."""
         d = self.dist(x)
         if self.goal_free(x):
             if not np.isfinite(self.R):
-                return "goal", self.goal, d, -1, min(remaining, d)
+                return Aim.GOAL, self.goal, d, -1, min(remaining, d)
             ahead = min(d, self.R + remaining)
             clear = self.geo.free_length(x, self.goal, ahead)
             a = min(remaining, d) if clear >= ahead - EPS else max(clear - self.R, 0.0)
             if a > 1e-12:
-                return "goal", self.goal, d, -1, a
+                return Aim.GOAL, self.goal, d, -1, a
         if self.R > 0:
             target, h, ring = self.best_endpoint(x)
             if target is not None:
-                return "endpoint", target, h, ring, 0.0
-        return "nothing", self.goal, d, -1, 0.0
+                return Aim.ENDPOINT, target, h, ring, 0.0
+        return Aim.NOTHING, self.goal, d, -1, 0.0
 
     def motion_to_goal(self):
         """One step: toward the goal while it is free within R, else toward the endpoint with
@@ -221,7 +236,7 @@ class _Robot:
         remaining = self.step
         kind, target, h, ring, a = self.choose(self.rec.x, remaining)
         if h >= self.h_prev - H_TOL:
-            if self.target is None and kind == "endpoint":  # it was heading for the goal
+            if self.target is None and kind == Aim.ENDPOINT:  # it was heading for the goal
                 self.aim(self.rec.x, target, ring)
             self.local_minimum()
             return
@@ -230,11 +245,11 @@ class _Robot:
         for _ in range(len(self.geo.ring_edges) + 2):
             x = self.rec.x
             d = self.dist(x)
-            if kind == "goal":
+            if kind == Aim.GOAL:
                 self.rec.add(x + (self.goal - x) / d * a, MOTION_TO_GOAL)
                 self.target, self.target_ring = None, -1
                 return
-            if kind == "nothing":
+            if kind == Aim.NOTHING:
                 a = min(remaining, d)
                 free = self.geo.free_length(x, self.goal, a)
                 self.rec.add(x + (self.goal - x) / d * free, MOTION_TO_GOAL)
@@ -245,7 +260,7 @@ class _Robot:
             gap = _norm(target - x)
             a = min(remaining, gap)
             self.aim(x, target, ring)
-            self.rec.add(x + (target - x) * (a / gap), MOTION_TO_GOAL)
+            self.rec.add(x + (target - x) * (a / gap), self.phase.mode)
             remaining -= a
             if remaining <= EPS or a < gap - EPS:
                 return
@@ -276,7 +291,7 @@ class _Robot:
             return
         if self.target is None or _norm(self.target - x) <= EPS:
             self.target, self.target_ring = None, -1
-        self.mode = "approach"
+        self.phase = Phase.APPROACH
 
     def rings_near(self, x):
         return bool(self.geo.rings) and self.geo.nearest_ring(x)[2] <= 1e-7
@@ -305,7 +320,7 @@ class _Robot:
             s, _ = self.geo.rings[ring].project(x)
         self.ring_index, self.s = ring, s
         self.way = direction_rule(self.geo.rings[ring], s, heading)
-        self.mode, self.travelled = "follow", 0.0
+        self.phase, self.travelled = Phase.FOLLOWING, 0.0
         self.followed[ring] = min(self.followed[ring], self.dist(x))
 
     def boundary_following(self):
@@ -321,7 +336,7 @@ class _Robot:
             self.rec.switch(LEAVE_CONDITION)
             self.leave_point = T if d_T <= d_seen else seen
             self.leave_level = level
-            self.mode = "leave"
+            self.phase = Phase.LEAVING
             self.leave()
             return True
         ring = self.geo.rings[self.ring_index]
@@ -363,7 +378,7 @@ class _Robot:
             self.left_at[self.ring_index] = min(
                 self.left_at[self.ring_index], self.dist(self.rec.x)
             )
-            self.mode, self.h_prev = "goal", np.inf
+            self.phase, self.h_prev = Phase.TOWARD_GOAL, np.inf
             self.target, self.target_ring = None, -1
 
 
@@ -459,25 +474,22 @@ def tangent_bug(
     >>> r.status, r.path.shape
     ('reached', (16, 2))
     """
-    sensor_range = check_range(sensor_range)
-    run = setup(obstacles, start, goal, step, safety, max_steps)
+    run = setup(obstacles, start, goal, step, safety, max_steps, sensor_range=sensor_range)
+    sensor_range = run.sensor_range  # in the run's units, as every length of the run
     if sensor_range < run.step:  # a range within one step adds nothing to the tactile robot
         sensor_range = 0.0
     robot = _Robot(run, sensor_range)
     rec, geo = robot.rec, run.geometry
     for n in range(1, run.max_steps + 1):
         if goal_in_reach(geo, rec.x, run.goal, run.step):
-            rec.arrive(
-                run.goal,
-                BOUNDARY_FOLLOWING if robot.mode in ("follow", "approach") else MOTION_TO_GOAL,
-            )
-            return rec.result("reached", n)
-        if robot.mode == "goal":
+            rec.arrive(run.goal, robot.phase.mode)
+            return rec.result(Status.REACHED, n, run)
+        if robot.phase == Phase.TOWARD_GOAL:
             robot.motion_to_goal()
-        elif robot.mode == "approach":
+        elif robot.phase == Phase.APPROACH:
             robot.approach()
-        elif robot.mode == "leave":
+        elif robot.phase == Phase.LEAVING:
             robot.leave()
         elif not robot.boundary_following():
-            return rec.result("unreachable", n)
-    return rec.result("step limit", run.max_steps)
+            return rec.result(Status.UNREACHABLE, n, run)
+    return rec.result(Status.STEP_LIMIT, run.max_steps, run)
