@@ -33,8 +33,14 @@ MODES = tuple(product((0, 1), repeat=3))
 LEGS = ("A", "B", "C")
 #: angle of each platform vertex about the centre at alpha = 0 (phi_i - alpha, eqs 2.4-2.6)
 PHI_OFFSETS = np.array([np.pi / 6, 5 * np.pi / 6, 3 * np.pi / 2])
-#: residual [mm] below which a forward-kinematics pose counts as closing every loop
-FK_TOL = 1e-9
+#: residual, in units of the distal length L, below which a forward-kinematics pose counts
+#: as closing every loop (:attr:`Planar3RRR.fk_tol` is it in mm): the same robot in other
+#: units keeps its poses
+FK_RTOL = 1e-11
+#: :attr:`Planar3RRR.fk_tol` of Table 2.1's robot (L = 130 mm): 1.3e-9 mm
+FK_TOL = FK_RTOL * 130.0
+#: two poses of one set of angles closer than this (in units of L, and in radians) are one
+REPEAT_RTOL = 1e-8
 
 
 def mode_label(mode):
@@ -174,6 +180,12 @@ class Planar3RRR:
             if value.shape != () or value <= 0:
                 raise ValueError(f"{name} must be one positive length, got {getattr(self, name)!r}")
             object.__setattr__(self, name, float(value))
+
+    @property
+    def fk_tol(self):
+        """The loop residual [mm] below which a forward-kinematics pose closes every loop:
+        :data:`FK_RTOL` times L."""
+        return FK_RTOL * self.L
 
     # ---------------------------------------------------------------- geometry (eqs 2.1-2.6)
     @property
@@ -702,8 +714,10 @@ class Planar3RRR:
         companion matrix; a root near the unit circle gives alpha, each of the two centres
         where the best separated pair of circles meet at that alpha is refined by Newton's
         method on the three loop equations, and a pose is kept when every loop residual is
-        below :data:`FK_TOL` mm. A pose found twice (a double root, where two assembly modes
-        merge) is kept once: two poses within 1e-6 (mm and rad) of each other count as one.
+        below :attr:`fk_tol` (:data:`FK_RTOL` L). A pose found twice (a double root, where two
+        assembly modes merge) is kept once: two poses within :data:`REPEAT_RTOL` L and
+        :data:`REPEAT_RTOL` rad of each other count as one. Every tolerance is relative to L,
+        so the robot in other units (every length times 10^k) finds the same poses, scaled.
         Near a singularity of ``A`` the pose is only as well determined as the loops allow
         (about 1e-7 mm where the smallest singular value of ``A`` is 1e-5 of its largest).
         Where two circles coincide (both joints' circles the same at one alpha) the other
@@ -745,8 +759,8 @@ class Planar3RRR:
         poses[..., :2] = poses[..., :2] * self.L + middle
         found = np.isfinite(poses[..., 0])
         residual = self.loop_residuals(np.where(found[..., None], poses, 0.0), theta[:, None])
-        found &= residual.max(axis=-1) < FK_TOL
-        found &= ~_repeats(poses, found)
+        found &= residual.max(axis=-1) < self.fk_tol
+        found &= ~_repeats(poses, found, REPEAT_RTOL * self.L)
         if np.any(found.sum(axis=1) > 6):
             k = int(np.flatnonzero(found.sum(axis=1) > 6)[0])
             raise ValueError(
@@ -888,13 +902,13 @@ def _check_mode(mode):
     return tuple(int(b) for b in branches)
 
 
-def _repeats(poses, found, tol=1e-6):
-    """(N, K) bool: slots whose pose lies within ``tol`` (mm and rad) of a found pose in an
-    earlier slot of its row (a root found twice)."""
+def _repeats(poses, found, tol):
+    """(N, K) bool: slots whose pose lies within ``tol`` (mm) and ``REPEAT_RTOL`` (rad) of a
+    found pose in an earlier slot of its row (a root found twice)."""
     dxy = np.linalg.norm(poses[:, :, None, :2] - poses[:, None, :, :2], axis=-1)
     with np.errstate(invalid="ignore"):
         dalpha = np.abs(np.angle(np.exp(1j * (poses[:, :, None, 2] - poses[:, None, :, 2]))))
-    close = (dxy < tol) & (dalpha < tol) & found[:, None, :] & found[:, :, None]
+    close = (dxy < tol) & (dalpha < REPEAT_RTOL) & found[:, None, :] & found[:, :, None]
     earlier = np.tril(np.ones(close.shape[1:], bool), k=-1)  # [j, i]: i < j
     return np.any(close & earlier, axis=-1)
 
