@@ -148,6 +148,35 @@ class SingularityMap:
         object.__setattr__(self, "det_b", frozen(self.det_b))
 
 
+@dataclass(frozen=True, eq=False)
+class PoseCircle:
+    """A continuum of forward-kinematics poses (the answer of :meth:`Planar3RRR.pose_circles`).
+
+    With the actuators locked at ``theta`` (3,) [rad], the three circles on which the legs
+    hold the platform's centre coincide at the orientation ``alpha`` [rad]: every centre on
+    the circle of ``radius`` (= L) [mm] about ``centre`` (2,) [mm] closes all three loops.
+    The distal links are then parallel (each is the centre minus ``centre``), and the
+    platform translates on that circle at the fixed orientation ``alpha``. Read-only.
+    """
+
+    theta: np.ndarray
+    centre: np.ndarray
+    radius: float
+    alpha: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "theta", frozen(self.theta))
+        object.__setattr__(self, "centre", frozen(self.centre))
+
+    def poses(self, n=8):
+        """``n`` poses (n, 3) (x [mm], y [mm], alpha [rad]) evenly round the circle, the
+        first at the circle's point of largest x; ``n`` from 1 to 10^6."""
+        n = count(n, "n", minimum=1, maximum=1_000_000)
+        t = 2 * np.pi * np.arange(n) / n
+        xy = self.centre + self.radius * np.stack([np.cos(t), np.sin(t)], axis=-1)
+        return np.concatenate([xy, np.full((n, 1), self.alpha)], axis=-1)
+
+
 @dataclass(frozen=True)
 class Planar3RRR:
     """A planar 3-RRR robot; the defaults are Table 2.1 [mm].
@@ -699,7 +728,8 @@ class Planar3RRR:
         ValueError
             For a bad ``theta``, more rows than :data:`lib._checks.MAX_VALUES` / 1000, or
             angles that admit a continuum of poses (the platform then moves with the
-            actuators locked; the message names the row).
+            actuators locked; the message names the row): the elbows form a translate of
+            the platform's joint triangle, within 1e-9 L (:meth:`pose_circles`).
 
         Notes
         -----
@@ -732,12 +762,13 @@ class Planar3RRR:
         c = self._closure_coefficients(M)[:, :4]  # (N, 4): c_0 .. c_3
         scale = np.abs(c).max(axis=1)
         size = np.max(np.abs(M), axis=(1, 2)) + self.r / self.L + 1.0
-        flat = scale <= 1e-12 * size**6
+        flat = (scale <= 1e-12 * size**6) | _continuum(M, self.r / self.L)
         if flat.any():
             k = int(np.flatnonzero(flat)[0])
             raise ValueError(
                 f"theta (row {k}) {theta[k].tolist()} admits a continuum of poses: "
-                "the platform moves with the actuators locked"
+                "the platform moves with the actuators locked (pose_circles describes "
+                "where the three circles coincide)"
             )
         c = c / scale[:, None]
         # z^3 F(alpha) = sum_m c_{m-3} z^m, c_{-k} = conj(c_k): degree 6 in z = e^{i alpha}
@@ -855,6 +886,88 @@ class Planar3RRR:
             poses = poses[np.array(keep, dtype=bool)]
         return poses
 
+    def pose_circles(self, samples=3600):
+        """The actuated angles at which the forward kinematics has a continuum of poses, and
+        the circle of poses of each (:class:`PoseCircle`).
+
+        Each leg holds the platform's centre on the circle of radius L about q_i(alpha) =
+        M_i + r (cos phi_i, sin phi_i). When the three q_i coincide at one alpha (a point
+        Q), every centre at distance L from Q closes all three loops: the platform translates
+        on that circle at the fixed orientation alpha, its distal links parallel, and
+        :meth:`fk_batch` refuses these angles. The elbows are then M_i = Q - r u_i(alpha), so
+        Q lies at distance S_i from c_i(alpha) = PB_i + r u_i(alpha) for every leg: Q is where
+        the circles (c_A, S_A) and (c_B, S_B) meet, and alpha a root of
+        f(alpha) = |Q(alpha) - c_C(alpha)| - S_C. The roots are bracketed on ``samples``
+        orientations over a full turn (each of the two intersections Q) and refined with
+        Brent's method to 1e-14 rad. Equivalently, the elbows form a translate of the
+        platform's joint triangle, M_i = Q - r u_i(alpha); a root where f only touches zero without changing
+        sign is not found. The work is in units of L, so the robot in other units gives
+        the same angles and the circles scaled.
+
+        Parameters
+        ----------
+        samples : int
+            Orientations sampled, 36 to 10^6.
+
+        Returns
+        -------
+        list of PoseCircle
+            Sorted by alpha; empty when the robot has no such angles.
+
+        Raises
+        ------
+        ValueError, TypeError
+            For ``samples`` out of range or not an integer.
+
+        Examples
+        --------
+        >>> circles = Planar3RRR().pose_circles()
+        >>> [round(float(np.degrees(c.alpha)), 2) for c in circles]
+        [-17.01, 17.01]
+        """
+        from scipy.optimize import brentq
+
+        samples = count(samples, "samples", minimum=36, maximum=1_000_000)
+        L = self.L
+        base, S, r = self.base / L, np.asarray(self.S) / L, self.r / L
+
+        def centres(alpha):
+            phi = np.asarray(alpha)[..., None] + PHI_OFFSETS
+            return base + r * np.stack([np.cos(phi), np.sin(phi)], axis=-1)  # (..., 3, 2)
+
+        def meet(alpha, side):
+            c = centres(alpha)
+            d = c[..., 1, :] - c[..., 0, :]
+            dist = np.hypot(d[..., 0], d[..., 1])
+            along = (dist**2 + S[0] ** 2 - S[1] ** 2) / (2 * np.maximum(dist, 1e-300))
+            h2 = S[0] ** 2 - along**2
+            h = np.sqrt(np.where(h2 >= 0, h2, np.nan))
+            unit = d / np.maximum(dist, 1e-300)[..., None]
+            perp = np.stack([-unit[..., 1], unit[..., 0]], axis=-1)
+            Q = c[..., 0, :] + along[..., None] * unit + (side * h)[..., None] * perp
+            gap = Q - c[..., 2, :]
+            return np.hypot(gap[..., 0], gap[..., 1]) - S[2], Q
+
+        grid = -np.pi + 2 * np.pi * np.arange(samples + 1) / samples
+        found = []
+        for side in (1.0, -1.0):
+            f, _ = meet(grid, side)
+            change = np.isfinite(f[:-1]) & np.isfinite(f[1:]) & (np.sign(f[:-1]) != np.sign(f[1:]))
+            for k in np.flatnonzero(change):
+                a = brentq(lambda x: float(meet(x, side)[0]), grid[k], grid[k + 1], xtol=1e-14)
+                found.append((float(dh.wrap(a)), side))
+        circles = []
+        for alpha, side in sorted(found):
+            if any(abs(dh.wrap(alpha - c.alpha)) < 1e-9 for c in circles):
+                continue  # one root seen from both ends of the turn
+            _, Q = meet(alpha, side)
+            phi = alpha + PHI_OFFSETS
+            M = Q - r * np.stack([np.cos(phi), np.sin(phi)], axis=-1)  # elbows, units of L
+            v = M - base
+            theta = np.arctan2(v[:, 1], v[:, 0])
+            circles.append(PoseCircle(theta, Q * L, L, alpha))
+        return circles
+
     def loop_residuals(self, poses, theta):
         """How far each leg's loop is from closing: | |PP_i - M_i| - L |.
 
@@ -900,6 +1013,20 @@ def _check_mode(mode):
     ):
         raise ValueError(f"mode must be three branches 0 or 1, got {mode!r}")
     return tuple(int(b) for b in branches)
+
+
+def _continuum(M, r, tol=1e-9):
+    """(N,) bool: rows of elbows M (N, 3, 2) [units of L] that form a translate of the
+    platform's joint triangle, M_i = Q - r u_i(alpha) for one Q and alpha (within ``tol``):
+    the three circles that hold the platform's centre then coincide at that alpha, and every
+    centre at distance L from Q closes the loops (see ``Planar3RRR.pose_circles``)."""
+    z = (M[..., 0] - M[..., 0].mean(axis=-1, keepdims=True)) + 1j * (
+        M[..., 1] - M[..., 1].mean(axis=-1, keepdims=True)
+    )  # elbows about their mean, as complex numbers
+    shape = -r * np.exp(1j * PHI_OFFSETS)  # -r u_i(0)
+    turn = (z * np.conj(shape)).sum(axis=-1) / (3 * r * r)  # best e^{i alpha}, least squares
+    turn = turn / np.maximum(np.abs(turn), 1e-300)
+    return np.abs(z - turn[..., None] * shape).max(axis=-1) <= tol
 
 
 def _repeats(poses, found, tol):

@@ -59,7 +59,9 @@ from lib.plotting.parallel import (
     PLATFORM_COLOUR,
     animate_parallel,
     draw_parallel,
+    draw_pose_circle,
     parallel_modes_figure,
+    pose_circle_figure,
     singularity_figure,
     workspaces_figure,
 )
@@ -98,6 +100,8 @@ __all__ = [
     "LEG_COLOURS",
     "PLATFORM_COLOUR",
     "draw_parallel",
+    "draw_pose_circle",
+    "pose_circle_figure",
     "parallel_modes_figure",
     "workspaces_figure",
     "singularity_figure",

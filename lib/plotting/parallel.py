@@ -1,5 +1,6 @@
 """Drawing the planar 3-RRR robot: its legs and platform, its working modes, its
-constant-orientation workspaces, its type-2 singular curves, and its animation."""
+constant-orientation workspaces, its type-2 singular curves, the circles of poses of the
+forward kinematics' continuum case, and its animation."""
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -191,6 +192,46 @@ def singularity_figure(robot, alpha, *, resolution=2.0, figsize=(10.0, 5.6)):
     fig.colorbar(image, ax=list(axes.flat), label="det A (normalised)", shrink=0.8)
     fig.suptitle(rf"type-2 singularities at $\alpha$ = {np.degrees(alpha):.0f}$^\circ$")
     return fig, axes
+
+
+def draw_pose_circle(ax, robot, circle, n_poses=4):
+    """Draw a continuum of forward-kinematics poses (a :class:`lib.parallel.PoseCircle`):
+    the circle of platform centres (dashed) about its centre Q, and the robot at ``n_poses``
+    poses evenly round it with the actuators locked at ``circle.theta`` (the first drawn
+    solid, the others faded): the platform translates at the fixed orientation alpha, its
+    distal links parallel. Returns a dict of artists ("circle", "centre", "poses")."""
+    if not isinstance(circle, parallel.PoseCircle):
+        raise TypeError(f"circle must be a PoseCircle, got {type(circle).__name__}")
+    t = np.linspace(0.0, 2 * np.pi, 181)
+    ring = circle.centre + circle.radius * np.stack([np.cos(t), np.sin(t)], axis=-1)
+    art = {"circle": ax.plot(*ring.T, color="tab:red", lw=1.2, ls="--", zorder=4)[0]}
+    art["centre"] = ax.plot(*circle.centre, "x", color="tab:red", ms=8, zorder=6)[0]
+    art["poses"] = []
+    for k, pose in enumerate(circle.poses(n_poses)):
+        mode = robot.working_mode(pose, circle.theta)
+        art["poses"].append(draw_parallel(ax, robot, pose, mode, faded=k > 0))
+        ax.plot(*pose[:2], "k+", ms=8, zorder=6)
+    ax.set(aspect="equal", xlabel="x [mm]", ylabel="y [mm]")
+    return art
+
+
+def pose_circle_figure(robot, circles=None, *, n_poses=4, figsize=(10.0, 5.0)):
+    """One panel per continuum of poses of ``robot`` (``circles``, by default
+    ``robot.pose_circles()``), each titled with its locked angles and orientation alpha."""
+    circles = robot.pose_circles() if circles is None else list(circles)
+    if not circles:
+        raise ValueError("circles must hold at least one PoseCircle: the robot has none")
+    fig, axes = plt.subplots(
+        1, len(circles), figsize=figsize, sharex=True, sharey=True, layout="constrained"
+    )
+    for ax, circle in zip(np.atleast_1d(axes), circles, strict=True):
+        draw_pose_circle(ax, robot, circle, n_poses)
+        angles = ", ".join(f"{a:.2f}" for a in np.degrees(circle.theta))
+        ax.set_title(
+            f"theta = ({angles}) deg\nalpha = {np.degrees(circle.alpha):.2f} deg, fixed",
+            fontsize="medium",
+        )
+    return fig
 
 
 def animate_parallel(robot, poses, mode=(0, 0, 0), *, interval=120, figsize=(4.8, 4.4), dpi=72):
