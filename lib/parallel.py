@@ -900,9 +900,9 @@ class Planar3RRR:
         f(alpha) = |Q(alpha) - c_C(alpha)| - S_C. The roots are bracketed on ``samples``
         orientations over a full turn (each of the two intersections Q) and refined with
         Brent's method to 1e-14 rad. Equivalently, the elbows form a translate of the
-        platform's joint triangle, M_i = Q - r u_i(alpha); a root where f only touches zero without changing
-        sign is not found. The work is in units of L, so the robot in other units gives
-        the same angles and the circles scaled.
+        platform's joint triangle, M_i = Q - r u_i(alpha). A root where f only touches zero
+        without changing sign is not found. The work is in units of L, so the robot in other
+        units gives the same angles and the circles scaled.
 
         Parameters
         ----------
@@ -954,7 +954,9 @@ class Planar3RRR:
             f, _ = meet(grid, side)
             change = np.isfinite(f[:-1]) & np.isfinite(f[1:]) & (np.sign(f[:-1]) != np.sign(f[1:]))
             for k in np.flatnonzero(change):
-                a = brentq(lambda x: float(meet(x, side)[0]), grid[k], grid[k + 1], xtol=1e-14)
+                a = brentq(
+                    lambda x, side=side: float(meet(x, side)[0]), grid[k], grid[k + 1], xtol=1e-14
+                )
                 found.append((float(dh.wrap(a)), side))
         circles = []
         for alpha, side in sorted(found):

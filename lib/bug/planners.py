@@ -131,7 +131,7 @@ def bug1(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
         non-positive step or safety, naming the argument.
 
     >>> r = bug1([], (0, 0), (1, 0), step=0.1, safety=0.3)
-    >>> r.status, r.path[-1].tolist(), round(r.length, 12)
+    >>> str(r.status), r.path[-1].tolist(), round(r.length, 12)
     ('reached', [1.0, 0.0], 1.0)
     """
     run = setup(obstacles, start, goal, step, safety, max_steps)
@@ -192,7 +192,7 @@ def bug2(obstacles, start, goal, *, step=0.05, safety=0.1, max_steps=20000):
     (2 step) + 2)`` steps.
 
     >>> r = bug2([[(0.4, -0.5), (0.6, -0.5), (0.6, 0.5), (0.4, 0.5)]], (0, 0), (1, 0))
-    >>> r.status, bool(r.length > 1.0)
+    >>> str(r.status), bool(r.length > 1.0)
     ('reached', True)
     """
     run = setup(obstacles, start, goal, step, safety, max_steps)

@@ -139,7 +139,7 @@ def shortest_path(obstacles, start, goal, *, safety=0.1):
 
     >>> wall = [[(4, -3), (5, -3), (5, 3), (4, 3)]]
     >>> r = shortest_path(wall, (0, 0), (10, 0), safety=0.1)
-    >>> r.status, round(r.length, 2)
+    >>> str(r.status), round(r.length, 2)
     ('reached', 11.95)
     """
     safety = world_positive(safety, "safety")

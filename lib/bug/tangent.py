@@ -471,7 +471,7 @@ def tangent_bug(
         As ``bug1``, and for a negative ``sensor_range``.
 
     >>> r = tangent_bug([], (0, 0), (1, 1), step=0.1)
-    >>> r.status, r.path.shape
+    >>> str(r.status), r.path.shape
     ('reached', (16, 2))
     """
     run = setup(obstacles, start, goal, step, safety, max_steps, sensor_range=sensor_range)
