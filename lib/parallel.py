@@ -26,7 +26,7 @@ from itertools import product
 import numpy as np
 
 from lib import dh
-from lib._checks import count, finite_array, frozen, positive, within_budget
+from lib._checks import MAX_VALUES, count, finite_array, frozen, positive, within_budget
 
 #: the eight working modes: one branch (0 = "+", 1 = "-") per leg A, B, C
 MODES = tuple(product((0, 1), repeat=3))
@@ -41,6 +41,28 @@ FK_RTOL = 1e-11
 FK_TOL = FK_RTOL * 130.0
 #: two poses of one set of angles closer than this (in units of L, and in radians) are one
 REPEAT_RTOL = 1e-8
+
+
+#: most numbers an array argument of the robot's methods may hold (1.25e6: over 400,000
+#: poses), checked from its shape before it is converted or broadcast: an array view
+#: (``np.broadcast_to``) of 10^8 poses is refused before it costs a byte
+MAX_ENTRIES = MAX_VALUES // 16
+
+
+def _array(value, name, **kwargs):
+    """``finite_array`` after a size check on the argument as given: a numpy array (or view)
+    by its shape, anything else once converted, each at most :data:`MAX_ENTRIES` numbers."""
+    shape = getattr(value, "shape", None)
+    if not (isinstance(value, np.ndarray) or isinstance(shape, tuple)):
+        try:
+            value = np.asarray(value)
+        except ValueError:  # ragged: finite_array names it
+            return finite_array(value, name, **kwargs)
+        shape = value.shape
+    n = int(np.prod(shape, dtype=object)) if shape else 1
+    if n > MAX_ENTRIES:
+        raise ValueError(f"{name} must hold at most {MAX_ENTRIES} numbers, got shape {shape}")
+    return finite_array(value, name, **kwargs)
 
 
 def mode_label(mode):
@@ -165,8 +187,10 @@ class PoseCircle:
     alpha: float
 
     def __post_init__(self):
-        object.__setattr__(self, "theta", frozen(self.theta))
-        object.__setattr__(self, "centre", frozen(self.centre))
+        object.__setattr__(self, "theta", frozen(_array(self.theta, "theta", shape=(3,))))
+        object.__setattr__(self, "centre", frozen(_array(self.centre, "centre", shape=(2,))))
+        object.__setattr__(self, "radius", positive(self.radius, "radius"))
+        object.__setattr__(self, "alpha", float(_array(self.alpha, "alpha", shape=())))
 
     def poses(self, n=8):
         """``n`` poses (n, 3) (x [mm], y [mm], alpha [rad]) evenly round the circle, the
@@ -254,7 +278,7 @@ class Planar3RRR:
         >>> Planar3RRR().platform([0.0, 0.0, 0.0])[2].round(6).tolist()
         [0.0, 130.0]
         """
-        x, y, alpha = np.moveaxis(finite_array(pose, "pose", last=3), -1, 0)
+        x, y, alpha = np.moveaxis(_array(pose, "pose", last=3), -1, 0)
         phi = alpha[..., None] + PHI_OFFSETS
         return np.stack(
             [x[..., None] - self.r * np.cos(phi), y[..., None] - self.r * np.sin(phi)], axis=-1
@@ -358,7 +382,7 @@ class Planar3RRR:
                [ 196.28,  103.72],
                [ -43.72, -136.28]])
         """
-        pose = finite_array(pose, "pose", last=3)
+        pose = _array(pose, "pose", last=3)
         if mode is not None:
             mode = _check_mode(mode)
         theta, e = self._angles(pose)
@@ -400,7 +424,7 @@ class Planar3RRR:
         >>> Planar3RRR().elbows([0.0, 0.0, 0.0]).tolist()[0]
         [170.0, 0.0]
         """
-        theta = finite_array(theta, "theta", last=3)
+        theta = _array(theta, "theta", last=3)
         S = np.asarray(self.S)[:, None]
         return self.base + S * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
 
@@ -428,7 +452,7 @@ class Planar3RRR:
         >>> Planar3RRR().mode_angles([[1.0, -1.0], [2.0, -2.0], [3.0, -3.0]], "+-+").tolist()
         [1.0, -2.0, 3.0]
         """
-        theta = finite_array(theta, "theta", ndim_min=2)
+        theta = _array(theta, "theta", ndim_min=2)
         if theta.shape[-2:] != (3, 2):
             raise ValueError(
                 f"theta must have shape (..., 3, 2), both branches of every leg, "
@@ -461,9 +485,9 @@ class Planar3RRR:
         >>> robot.working_mode(pose, robot.ik(pose, mode="-+-").theta)
         (1, 0, 1)
         """
-        pose = finite_array(pose, "pose", shape=(3,))
+        pose = _array(pose, "pose", shape=(3,))
         v = self.platform(pose) - self.base
-        m = self.elbows(finite_array(theta, "theta", shape=(3,))) - self.base
+        m = self.elbows(_array(theta, "theta", shape=(3,))) - self.base
         cross = v[:, 0] * m[:, 1] - v[:, 1] * m[:, 0]
         return tuple(int(c < 0) for c in cross)
 
@@ -505,7 +529,7 @@ class Planar3RRR:
         >>> bool(ws.mask[j, i])
         True
         """
-        alpha = float(finite_array(alpha, "alpha", shape=()))
+        alpha = float(_array(alpha, "alpha", shape=()))
         resolution = positive(resolution, "resolution")
         size = max(self.S) + self.L + self.r + self.R  # larger than any workspace's box
         if resolution > size:
@@ -574,8 +598,8 @@ class Planar3RRR:
         >>> bool(np.linalg.det(A) > 0), bool(np.allclose(B, np.diag(np.diag(B))))
         (True, True)
         """
-        pose = finite_array(pose, "pose", last=3)
-        theta = finite_array(theta, "theta", last=3)
+        pose = _array(pose, "pose", last=3)
+        theta = _array(theta, "theta", last=3)
         alpha = pose[..., 2]
         w = self.platform(pose) - self.elbows(theta)
         phi = alpha[..., None] + PHI_OFFSETS
@@ -680,7 +704,7 @@ class Planar3RRR:
         >>> c.shape, bool(c[0, 4:].max() < 1e-11 * c.max())
         ((1, 9), True)
         """
-        theta = finite_array(theta, "theta", shape=("N", 3))
+        theta = _array(theta, "theta", shape=("N", 3))
         samples = count(samples, "samples", minimum=8, maximum=4096)
         within_budget(theta.shape[0] * samples * 12, "theta", "values (12 a row and sample)")
         elbows = self.elbows(theta)
@@ -753,7 +777,7 @@ class Planar3RRR:
         Where two circles coincide (both joints' circles the same at one alpha) the other
         pairs give the centres, so no assembly mode is lost there.
         """
-        theta = finite_array(theta, "theta", shape=("N", 3))
+        theta = _array(theta, "theta", shape=("N", 3))
         within_budget(1000 * theta.shape[0], "theta", "values (about 1000 a row)")
         n = theta.shape[0]
         elbows = self.elbows(theta)
@@ -876,7 +900,7 @@ class Planar3RRR:
         >>> bool(np.abs(poses - pose).max(axis=1).min() < 1e-9)
         True
         """
-        theta = finite_array(theta, "theta", shape=(3,))
+        theta = _array(theta, "theta", shape=(3,))
         if mode is not None:
             mode = _check_mode(mode)
         found = self.fk_batch(theta[None])
@@ -992,9 +1016,9 @@ class Planar3RRR:
         >>> bool(robot.loop_residuals(pose, robot.ik(pose, mode="+++").theta).max() < 1e-9)
         True
         """
-        poses = finite_array(poses, "poses", last=3)
+        poses = _array(poses, "poses", last=3)
         P = self.platform(poses)
-        w = P - self.elbows(finite_array(theta, "theta", last=3))
+        w = P - self.elbows(_array(theta, "theta", last=3))
         return np.abs(np.hypot(w[..., 0], w[..., 1]) - self.L)
 
 

@@ -52,6 +52,7 @@ RECORDS = {
     "lib.lynxmotion.PitchArcs",
     "lib.parallel.AssemblyModes",
     "lib.parallel.LegAngles",
+    "lib.parallel.PoseCircle",
     "lib.parallel.SingularityMap",
     "lib.parallel.Workspace",
     "lib.trajectory.BlendProfile",
@@ -81,6 +82,7 @@ RECORD_INSTANCES = {
     "lib.lynxmotion.IKSolutions": lambda: lynxmotion.ik_batch([[0.2, 0.0, 0.1]] * 2, -1.0),
     "lib.lynxmotion.IKExplanation": lambda: lynxmotion.ik_explain([0.3, 0.0, 0.3], 0.0),
     "lib.lynxmotion.PitchArcs": lambda: lynxmotion.pitch_arcs([0.2, 0.0, 0.1]),
+    "lib.parallel.PoseCircle": lambda: ROBOT.pose_circles()[0],
     "lib.bug.result.BugResult": lambda: bug.bug1(SMALL, [1.0, 1.0], [6.0, 6.0]),
     "lib.bug.experiments.Experiment": lambda: EXPERIMENT,
     # the planners' shared machinery, made as the planners make it (from bug.setup)

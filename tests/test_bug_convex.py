@@ -6,7 +6,7 @@ is within 2 % of the shortest on at least 98 % of at least 150 generated worlds 
 
 import numpy as np
 import pytest
-from bug_worlds import world
+from bug_worlds import elongated_convex, world
 from shapely.geometry import LineString, Polygon
 
 from lib import bug
@@ -53,3 +53,40 @@ def test_unlimited_tangent_bug_is_within_2_percent_on_98_percent(family):
     over = [(seed, round(q, 4)) for seed, q in found if q > 1.02]
     assert len(over) <= 0.02 * len(found), over
     assert ratios.min() >= 1.0 - 1e-12
+
+
+COUNTEREXAMPLE = [(0.727, -0.703), (9.904, 0.721), (8.677, 2.073), (3.999, 2.089), (0.793, 0.464)]
+
+
+def test_the_bound_fails_where_the_first_choice_is_the_longer_side():
+    # chapter 5's "within 2 %" holds for its generator's round obstacles; this long oblique
+    # convex obstacle turns the heuristic's first choice to the longer side (issue 33)
+    start, goal = np.zeros(2), np.array([10.0, 0.0])
+    shortest = bug.shortest_path([COUNTEREXAMPLE], start, goal)
+    choice = first_choice([COUNTEREXAMPLE], start, goal)
+    assert side(start, goal, choice) != side(start, goal, shortest.path[1])
+    r = bug.tangent_bug([COUNTEREXAMPLE], start, goal, step=0.05, sensor_range=np.inf)
+    assert r.reached
+    assert round(r.length, 3) == 11.955
+    assert round(shortest.length, 3) == 10.401
+    assert r.length / shortest.length > 1.14
+
+
+@pytest.mark.slow
+def test_on_elongated_convex_obstacles_the_bound_holds_exactly_where_the_first_choice_is_short():
+    # a generator of our own (tests/bug_worlds.elongated_convex), 300 seeds, step 0.05: the
+    # 2 % bound holds on every world whose first choice is the shorter side, and fails on a
+    # share of the others
+    short, long = [], []
+    for seed in range(300):
+        obstacles, start, goal = elongated_convex(seed)
+        shortest = bug.shortest_path(obstacles, start, goal)
+        choice = first_choice(obstacles, start, goal)
+        r = bug.tangent_bug(obstacles, start, goal, step=0.05, sensor_range=np.inf)
+        assert r.reached, seed
+        same = side(start, goal, choice) == side(start, goal, shortest.path[1])
+        (short if same else long).append((seed, r.length / shortest.length))
+    assert len(short) >= 250
+    assert all(q <= 1.02 for _, q in short), [(s, q) for s, q in short if q > 1.02]
+    over = [(s, round(q, 3)) for s, q in long if q > 1.02]
+    assert 1 <= len(over) <= len(long), over

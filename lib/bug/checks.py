@@ -11,11 +11,13 @@ from lib import _checks
 
 __all__ = [
     "LIMIT",
+    "MAX_ENTRIES",
     "MAX_OBSTACLES",
     "MAX_VERTICES",
     "array",
     "check_obstacles",
     "count",
+    "entries",
     "fast_array",
     "fast_number",
     "fast_point",
@@ -41,6 +43,28 @@ their units: beyond it the squares of the geometry would lose every digit or ove
 planners and ``shortest_path`` work in units of their safety distance instead (``setup``):
 there the bound is ``SPAN`` safety distances, and a world of any size within lib's
 ``MAX_MAGNITUDE`` is planned when its safety distance is large enough."""
+
+
+MAX_ENTRIES = _checks.MAX_VALUES // 8
+"""Most numbers an array argument of the bug package may hold (2.5e6: 1.25e6 points), checked
+before the argument is converted or broadcast: an array view (``np.broadcast_to``) of a
+billion points is refused before it costs a byte."""
+
+
+def entries(value, name):
+    """The number of entries of the array argument ``value`` when it is one (a numpy array
+    or view: its size, read from its shape), refused with a ``ValueError`` naming ``name``
+    when above ``MAX_ENTRIES``; other values pass (their conversion is checked by size
+    again before any broadcast)."""
+    shape = getattr(value, "shape", None)
+    if isinstance(value, np.ndarray) or (isinstance(shape, tuple) and hasattr(value, "dtype")):
+        n = int(np.prod(shape, dtype=object)) if shape else 1
+        if n > MAX_ENTRIES:
+            raise ValueError(
+                f"{name} must hold at most {MAX_ENTRIES} numbers, got shape {tuple(shape)}"
+            )
+        return n
+    return 0
 
 
 def _named(check, value, name, *args, limit=LIMIT, **kwargs):
@@ -83,8 +107,11 @@ def _no_bools(value, name):
 def _array(value, name, limit, **kwargs):
     """A finite float array within +-``limit`` (lib's own check, ``finite_array``); booleans
     are refused with a ``TypeError``."""
+    entries(value, name)
     _no_bools(value, name)
-    return _bounded(_named(_checks.finite_array, value, name, limit=limit, **kwargs), name, limit)
+    arr = _named(_checks.finite_array, value, name, limit=limit, **kwargs)
+    entries(arr, name)  # a nested sequence, converted: the same bound
+    return _bounded(arr, name, limit)
 
 
 def count(value, name, **kwargs):
@@ -106,6 +133,7 @@ def non_negative(value, name):
 def _point(value, name, limit):
     """A finite point of shape (2,) within +-``limit``; booleans are refused with a
     ``TypeError``."""
+    entries(value, name)
     _no_bools(value, name)
     return _bounded(_named(_checks.point, value, name, dim=2, limit=limit), name, limit)
 
@@ -247,7 +275,7 @@ def fast_array(value, name, **kwargs):
     if (
         type(value) is np.ndarray
         and value.dtype == np.float64
-        and value.size
+        and 0 < value.size <= MAX_ENTRIES
         and (
             not kwargs
             or (kwargs.keys() == {"last"} and value.shape[-1] == kwargs["last"])

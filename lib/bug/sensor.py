@@ -9,6 +9,7 @@ from lib.bug.checks import (
     array,
     check_obstacles,
     count,
+    entries,
     fast_array,
     point,
     positive,
@@ -328,6 +329,7 @@ def _edges(value):
 
 def _ranges(value, n):
     """A scan's ranges: n numbers >= 0, inf allowed (no echo), NaN not."""
+    entries(value, "ranges")
     try:
         r = np.asarray(value)
     except ValueError as exc:
