@@ -368,6 +368,10 @@ def singularities(seed):
     return plotting.singularity_figure(ROBOT, (0.0, 0.3, -0.2)[seed], resolution=6.0)[0]
 
 
+def pose_circles(seed):
+    return plotting.pose_circle_figure(ROBOT, n_poses=(4, 2, 6)[seed])[0]
+
+
 def _world(seed):
     if seed == 0:
         return bug.report_world()
@@ -522,6 +526,7 @@ CASES = {
     "parallel_modes_figure": (parallel_modes, False, {"parallel_modes_figure"}),
     "workspaces_figure": (workspaces, False, {"workspaces_figure"}),
     "singularity_figure": (singularities, False, {"singularity_figure"}),
+    "pose_circle_figure": (pose_circles, False, {"pose_circle_figure", "draw_pose_circle"}),
     "bug paths (draw_world, draw_path, mode_legend)": (
         bug_paths,
         False,

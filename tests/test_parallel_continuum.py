@@ -106,8 +106,7 @@ def test_pose_circles_checks_its_samples_and_poses_their_count():
 
 
 def test_the_figure_draws_each_circle_with_its_poses():
-    fig = plotting.pose_circle_figure(ROBOT, n_poses=3)
-    axes = fig.axes
+    fig, axes = plotting.pose_circle_figure(ROBOT, n_poses=3)
     assert len(axes) == 2
     for ax, c in zip(axes, ROBOT.pose_circles(), strict=True):
         assert "alpha = " in ax.get_title()

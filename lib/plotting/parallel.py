@@ -217,7 +217,8 @@ def draw_pose_circle(ax, robot, circle, n_poses=4):
 
 def pose_circle_figure(robot, circles=None, *, n_poses=4, figsize=(10.0, 5.0)):
     """One panel per continuum of poses of ``robot`` (``circles``, by default
-    ``robot.pose_circles()``), each titled with its locked angles and orientation alpha."""
+    ``robot.pose_circles()``), each titled with its locked angles and orientation alpha.
+    Returns ``(fig, axes)``."""
     circles = robot.pose_circles() if circles is None else list(circles)
     if not circles:
         raise ValueError("circles must hold at least one PoseCircle: the robot has none")
@@ -231,7 +232,7 @@ def pose_circle_figure(robot, circles=None, *, n_poses=4, figsize=(10.0, 5.0)):
             f"theta = ({angles}) deg\nalpha = {np.degrees(circle.alpha):.2f} deg, fixed",
             fontsize="medium",
         )
-    return fig
+    return fig, np.atleast_1d(axes)
 
 
 def animate_parallel(robot, poses, mode=(0, 0, 0), *, interval=120, figsize=(4.8, 4.4), dpi=72):
