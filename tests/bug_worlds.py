@@ -5,8 +5,9 @@ with start and goal at least the safety distance 0.1 (plus a margin) from every 
 """
 
 import numpy as np
-from shapely.geometry import LineString, Point, Polygon
-from shapely.geometry.polygon import orient
+from shapely.geometry import Point, Polygon
+
+from lib import bug
 
 SAFETY = 0.1
 
@@ -177,25 +178,6 @@ def world(family, seed):
 
 
 def elongated_convex(seed):
-    """One convex obstacle of another kind than the chapter's generator draws: the hull of 3
-    to 8 points on an ellipse of aspect 1 to 8 and half-length 1 to 5, turned at random and
-    centred near the middle of the line from start (0, 0) to goal (10, 0), which it meets;
-    start and goal keep 0.3 from it. Where it is long and oblique, the heuristic's first
-    choice can be the longer way round. Returns (obstacles, start, goal)."""
-    rng = np.random.default_rng([36, seed])
-    start, goal = np.zeros(2), np.array([10.0, 0.0])
-    line = LineString([start, goal])
-    for _ in range(100):
-        n, aspect, size = int(rng.integers(3, 9)), rng.uniform(1, 8), rng.uniform(1, 5)
-        t = rng.uniform(0, 2 * np.pi, n)
-        pts = np.column_stack([size * np.cos(t), size / aspect * np.sin(t)])
-        a = rng.uniform(0, np.pi)
-        turn = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
-        pts = pts @ turn.T + [rng.uniform(3, 7), rng.uniform(-1, 1)]
-        hull = Polygon(pts).convex_hull
-        if hull.geom_type != "Polygon" or hull.area < 0.05 or hull.distance(line) > 0:
-            continue
-        if hull.distance(Point(start)) < 0.3 or hull.distance(Point(goal)) < 0.3:
-            continue
-        return [np.array(orient(hull).exterior.coords)[:-1]], start, goal
-    raise RuntimeError(f"no elongated convex obstacle for seed {seed}")
+    """``bug.elongated_convex_world(seed)`` as (obstacles, start, goal)."""
+    w = bug.elongated_convex_world(seed)
+    return list(w.obstacles), w.start, w.goal

@@ -10,7 +10,7 @@ from lib.parallel import FK_RTOL, MODES, Planar3RRR
 
 RTOL = 1e-9
 """Relative tolerance of the scaled answers (lengths of L, angles in radians); the largest
-deviation seen is about 1e-13."""
+deviation seen is 3.9e-15."""
 
 SCALES = list(range(-6, 7))
 ROBOT = Planar3RRR()

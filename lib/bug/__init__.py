@@ -5,7 +5,8 @@ A world is a list of polygon obstacles, each a ``(k, 2)`` array of vertices, plu
 a goal; lengths are in the world's own unit. Obstacles may touch or overlap: the robot then
 meets their union. The rooms:
 
-- ``worlds``: ``World``, the named worlds and the random obstacle generator;
+- ``worlds``: ``World``, the named worlds, the random obstacle generator and the
+  elongated convex obstacles (``elongated_convex_world``);
 - ``sensor``: the exact ray-cast ``scan``, the report's sampled sensor (``sampled_scan``) and
   the intervals of continuity (``endpoints``);
 - ``checks``: the input checks of the bug package (on top of ``lib._checks``);
@@ -56,6 +57,7 @@ from lib.bug.tangent import tangent_bug
 from lib.bug.worlds import (
     WORLDS,
     World,
+    elongated_convex_world,
     empty_world,
     enclosed_world,
     random_obstacles,
@@ -96,6 +98,7 @@ __all__ = [
     "clearance",
     "clearance_tolerance",
     "direction_rule",
+    "elongated_convex_world",
     "empty_world",
     "enclosed_world",
     "endpoints",

@@ -3,7 +3,7 @@
 from dataclasses import dataclass
 
 import numpy as np
-from shapely.geometry import Point, Polygon
+from shapely.geometry import LineString, Point, Polygon
 from shapely.geometry.polygon import orient
 
 from lib.bug.checks import array, check_obstacles, count, non_negative, point
@@ -90,6 +90,39 @@ def random_obstacles(start, goal, n, seed=None, *, radius=(0.3, 0.8), gap=0.4, c
         kept.append(hull)
         out.append(np.array(orient(hull).exterior.coords)[:-1])
     return out
+
+
+def elongated_convex_world(seed):
+    """One convex obstacle of another kind than ``random_obstacles`` draws, across the line
+    from start (0, 0) to goal (10, 0): the hull of 3 to 8 random points on an ellipse of
+    aspect 1 to 8 and half-length 1 to 5, turned at random, centred at x in [3, 7], y in
+    [-1, 1] and meeting the line; start and goal keep 0.3 from it. Where it is long and
+    oblique, Tangent Bug's first choice (the endpoint of smallest heuristic) can be the
+    longer way round, and its path then exceeds the shortest by more than 2 %.
+
+    >>> w = elongated_convex_world(38)
+    >>> w.name, len(w.obstacles), w.goal.tolist()
+    ('elongated 38', 1, [10.0, 0.0])
+    """
+    seed = count(seed, "seed", minimum=0)
+    rng = np.random.default_rng([36, seed])
+    start, goal = np.zeros(2), np.array([10.0, 0.0])
+    line = LineString([start, goal])
+    for _ in range(100):
+        n, aspect, size = int(rng.integers(3, 9)), rng.uniform(1, 8), rng.uniform(1, 5)
+        t = rng.uniform(0, 2 * np.pi, n)
+        pts = np.column_stack([size * np.cos(t), size / aspect * np.sin(t)])
+        a = rng.uniform(0, np.pi)
+        turn = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+        pts = pts @ turn.T + [rng.uniform(3, 7), rng.uniform(-1, 1)]
+        hull = Polygon(pts).convex_hull
+        if hull.geom_type != "Polygon" or hull.area < 0.05 or hull.distance(line) > 0:
+            continue
+        if hull.distance(Point(start)) < 0.3 or hull.distance(Point(goal)) < 0.3:
+            continue
+        vertices = np.array(orient(hull).exterior.coords)[:-1]
+        return World((vertices,), start, goal, f"elongated {seed}")
+    raise ValueError(f"seed {seed} gives no obstacle in 100 draws")  # never seen: a bound
 
 
 def report_world():
