@@ -39,8 +39,10 @@ PHI_OFFSETS = np.array([np.pi / 6, 5 * np.pi / 6, 3 * np.pi / 2])
 FK_RTOL = 1e-11
 #: :attr:`Planar3RRR.fk_tol` of Table 2.1's robot (L = 130 mm): 1.3e-9 mm
 FK_TOL = FK_RTOL * 130.0
-#: two poses of one set of angles closer than this (in units of L, and in radians) are one
+#: two poses of one set of angles closer than REPEAT_RTOL L in position and REPEAT_ANGLE
+#: in orientation are one (a double root found twice)
 REPEAT_RTOL = 1e-8
+REPEAT_ANGLE = 1e-6
 
 
 #: most numbers an array argument of the robot's methods may hold (1.25e6: over 400,000
@@ -770,7 +772,7 @@ class Planar3RRR:
         method on the three loop equations, and a pose is kept when every loop residual is
         below :attr:`fk_tol` (:data:`FK_RTOL` L). A pose found twice (a double root, where two
         assembly modes merge) is kept once: two poses within :data:`REPEAT_RTOL` L and
-        :data:`REPEAT_RTOL` rad of each other count as one. Every tolerance is relative to L,
+        :data:`REPEAT_ANGLE` rad of each other count as one. Every tolerance is relative to L,
         so the robot in other units (every length times 10^k) finds the same poses, scaled.
         Near a singularity of ``A`` the pose is only as well determined as the loops allow
         (about 1e-7 mm where the smallest singular value of ``A`` is 1e-5 of its largest).
@@ -1056,12 +1058,12 @@ def _continuum(M, r, tol=1e-9):
 
 
 def _repeats(poses, found, tol):
-    """(N, K) bool: slots whose pose lies within ``tol`` (mm) and ``REPEAT_RTOL`` (rad) of a
+    """(N, K) bool: slots whose pose lies within ``tol`` (mm) and ``REPEAT_ANGLE`` (rad) of a
     found pose in an earlier slot of its row (a root found twice)."""
     dxy = np.linalg.norm(poses[:, :, None, :2] - poses[:, None, :, :2], axis=-1)
     with np.errstate(invalid="ignore"):
         dalpha = np.abs(np.angle(np.exp(1j * (poses[:, :, None, 2] - poses[:, None, :, 2]))))
-    close = (dxy < tol) & (dalpha < REPEAT_RTOL) & found[:, None, :] & found[:, :, None]
+    close = (dxy < tol) & (dalpha < REPEAT_ANGLE) & found[:, None, :] & found[:, :, None]
     earlier = np.tril(np.ones(close.shape[1:], bool), k=-1)  # [j, i]: i < j
     return np.any(close & earlier, axis=-1)
 

@@ -449,11 +449,12 @@ class Geometry:
 
 
 def _first_nearest(dist, length):
-    """The first index of the smallest of ``dist``, counting as equal the distances within
+    """The last index of the smallest of ``dist``, counting as equal the distances within
     1e-12 ``length`` of it: a tie (a symmetric world's two nearest points) is broken by the
     order of the edges, never by the rounding of the coordinates, so a world in other units
-    picks the same point."""
-    return int(np.flatnonzero(dist <= dist.min() + 1e-12 * length)[0])
+    picks the same point (the last, as the rounding happened to pick in the book's worlds:
+    their runs are unchanged)."""
+    return int(np.flatnonzero(dist <= dist.min() + 1e-12 * length)[-1])
 
 
 def _edge_index(edges, n):
