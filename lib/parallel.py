@@ -26,15 +26,45 @@ from itertools import product
 import numpy as np
 
 from lib import dh
-from lib._checks import count, finite_array, frozen, positive, within_budget
+from lib._checks import MAX_VALUES, count, finite_array, frozen, positive, within_budget
 
 #: the eight working modes: one branch (0 = "+", 1 = "-") per leg A, B, C
 MODES = tuple(product((0, 1), repeat=3))
 LEGS = ("A", "B", "C")
 #: angle of each platform vertex about the centre at alpha = 0 (phi_i - alpha, eqs 2.4-2.6)
 PHI_OFFSETS = np.array([np.pi / 6, 5 * np.pi / 6, 3 * np.pi / 2])
-#: residual [mm] below which a forward-kinematics pose counts as closing every loop
-FK_TOL = 1e-9
+#: residual, in units of the distal length L, below which a forward-kinematics pose counts
+#: as closing every loop (:attr:`Planar3RRR.fk_tol` is it in mm): the same robot in other
+#: units keeps its poses
+FK_RTOL = 1e-11
+#: :attr:`Planar3RRR.fk_tol` of Table 2.1's robot (L = 130 mm): 1.3e-9 mm
+FK_TOL = FK_RTOL * 130.0
+#: two poses of one set of angles closer than REPEAT_RTOL L in position and REPEAT_ANGLE
+#: in orientation are one (a double root found twice)
+REPEAT_RTOL = 1e-8
+REPEAT_ANGLE = 1e-6
+
+
+#: most numbers an array argument of the robot's methods may hold (1.25e6: over 400,000
+#: poses), checked from its shape before it is converted or broadcast: an array view
+#: (``np.broadcast_to``) of 10^8 poses is refused before it costs a byte
+MAX_ENTRIES = MAX_VALUES // 16
+
+
+def _array(value, name, **kwargs):
+    """``finite_array`` after a size check on the argument as given: a numpy array (or view)
+    by its shape, anything else once converted, each at most :data:`MAX_ENTRIES` numbers."""
+    shape = getattr(value, "shape", None)
+    if not (isinstance(value, np.ndarray) or isinstance(shape, tuple)):
+        try:
+            value = np.asarray(value)
+        except ValueError:  # ragged: finite_array names it
+            return finite_array(value, name, **kwargs)
+        shape = value.shape
+    n = int(np.prod(shape, dtype=object)) if shape else 1
+    if n > MAX_ENTRIES:
+        raise ValueError(f"{name} must hold at most {MAX_ENTRIES} numbers, got shape {shape}")
+    return finite_array(value, name, **kwargs)
 
 
 def mode_label(mode):
@@ -142,6 +172,37 @@ class SingularityMap:
         object.__setattr__(self, "det_b", frozen(self.det_b))
 
 
+@dataclass(frozen=True, eq=False)
+class PoseCircle:
+    """A continuum of forward-kinematics poses (the answer of :meth:`Planar3RRR.pose_circles`).
+
+    With the actuators locked at ``theta`` (3,) [rad], the three circles on which the legs
+    hold the platform's centre coincide at the orientation ``alpha`` [rad]: every centre on
+    the circle of ``radius`` (= L) [mm] about ``centre`` (2,) [mm] closes all three loops.
+    The distal links are then parallel (each is the centre minus ``centre``), and the
+    platform translates on that circle at the fixed orientation ``alpha``. Read-only.
+    """
+
+    theta: np.ndarray
+    centre: np.ndarray
+    radius: float
+    alpha: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "theta", frozen(_array(self.theta, "theta", shape=(3,))))
+        object.__setattr__(self, "centre", frozen(_array(self.centre, "centre", shape=(2,))))
+        object.__setattr__(self, "radius", positive(self.radius, "radius"))
+        object.__setattr__(self, "alpha", float(_array(self.alpha, "alpha", shape=())))
+
+    def poses(self, n=8):
+        """``n`` poses (n, 3) (x [mm], y [mm], alpha [rad]) evenly round the circle, the
+        first at the circle's point of largest x; ``n`` from 1 to 10^6."""
+        n = count(n, "n", minimum=1, maximum=1_000_000)
+        t = 2 * np.pi * np.arange(n) / n
+        xy = self.centre + self.radius * np.stack([np.cos(t), np.sin(t)], axis=-1)
+        return np.concatenate([xy, np.full((n, 1), self.alpha)], axis=-1)
+
+
 @dataclass(frozen=True)
 class Planar3RRR:
     """A planar 3-RRR robot; the defaults are Table 2.1 [mm].
@@ -174,6 +235,12 @@ class Planar3RRR:
             if value.shape != () or value <= 0:
                 raise ValueError(f"{name} must be one positive length, got {getattr(self, name)!r}")
             object.__setattr__(self, name, float(value))
+
+    @property
+    def fk_tol(self):
+        """The loop residual [mm] below which a forward-kinematics pose closes every loop:
+        :data:`FK_RTOL` times L."""
+        return FK_RTOL * self.L
 
     # ---------------------------------------------------------------- geometry (eqs 2.1-2.6)
     @property
@@ -213,7 +280,7 @@ class Planar3RRR:
         >>> Planar3RRR().platform([0.0, 0.0, 0.0])[2].round(6).tolist()
         [0.0, 130.0]
         """
-        x, y, alpha = np.moveaxis(finite_array(pose, "pose", last=3), -1, 0)
+        x, y, alpha = np.moveaxis(_array(pose, "pose", last=3), -1, 0)
         phi = alpha[..., None] + PHI_OFFSETS
         return np.stack(
             [x[..., None] - self.r * np.cos(phi), y[..., None] - self.r * np.sin(phi)], axis=-1
@@ -317,7 +384,7 @@ class Planar3RRR:
                [ 196.28,  103.72],
                [ -43.72, -136.28]])
         """
-        pose = finite_array(pose, "pose", last=3)
+        pose = _array(pose, "pose", last=3)
         if mode is not None:
             mode = _check_mode(mode)
         theta, e = self._angles(pose)
@@ -359,7 +426,7 @@ class Planar3RRR:
         >>> Planar3RRR().elbows([0.0, 0.0, 0.0]).tolist()[0]
         [170.0, 0.0]
         """
-        theta = finite_array(theta, "theta", last=3)
+        theta = _array(theta, "theta", last=3)
         S = np.asarray(self.S)[:, None]
         return self.base + S * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
 
@@ -387,7 +454,7 @@ class Planar3RRR:
         >>> Planar3RRR().mode_angles([[1.0, -1.0], [2.0, -2.0], [3.0, -3.0]], "+-+").tolist()
         [1.0, -2.0, 3.0]
         """
-        theta = finite_array(theta, "theta", ndim_min=2)
+        theta = _array(theta, "theta", ndim_min=2)
         if theta.shape[-2:] != (3, 2):
             raise ValueError(
                 f"theta must have shape (..., 3, 2), both branches of every leg, "
@@ -420,9 +487,9 @@ class Planar3RRR:
         >>> robot.working_mode(pose, robot.ik(pose, mode="-+-").theta)
         (1, 0, 1)
         """
-        pose = finite_array(pose, "pose", shape=(3,))
+        pose = _array(pose, "pose", shape=(3,))
         v = self.platform(pose) - self.base
-        m = self.elbows(finite_array(theta, "theta", shape=(3,))) - self.base
+        m = self.elbows(_array(theta, "theta", shape=(3,))) - self.base
         cross = v[:, 0] * m[:, 1] - v[:, 1] * m[:, 0]
         return tuple(int(c < 0) for c in cross)
 
@@ -464,7 +531,7 @@ class Planar3RRR:
         >>> bool(ws.mask[j, i])
         True
         """
-        alpha = float(finite_array(alpha, "alpha", shape=()))
+        alpha = float(_array(alpha, "alpha", shape=()))
         resolution = positive(resolution, "resolution")
         size = max(self.S) + self.L + self.r + self.R  # larger than any workspace's box
         if resolution > size:
@@ -533,8 +600,8 @@ class Planar3RRR:
         >>> bool(np.linalg.det(A) > 0), bool(np.allclose(B, np.diag(np.diag(B))))
         (True, True)
         """
-        pose = finite_array(pose, "pose", last=3)
-        theta = finite_array(theta, "theta", last=3)
+        pose = _array(pose, "pose", last=3)
+        theta = _array(theta, "theta", last=3)
         alpha = pose[..., 2]
         w = self.platform(pose) - self.elbows(theta)
         phi = alpha[..., None] + PHI_OFFSETS
@@ -639,7 +706,7 @@ class Planar3RRR:
         >>> c.shape, bool(c[0, 4:].max() < 1e-11 * c.max())
         ((1, 9), True)
         """
-        theta = finite_array(theta, "theta", shape=("N", 3))
+        theta = _array(theta, "theta", shape=("N", 3))
         samples = count(samples, "samples", minimum=8, maximum=4096)
         within_budget(theta.shape[0] * samples * 12, "theta", "values (12 a row and sample)")
         elbows = self.elbows(theta)
@@ -687,7 +754,8 @@ class Planar3RRR:
         ValueError
             For a bad ``theta``, more rows than :data:`lib._checks.MAX_VALUES` / 1000, or
             angles that admit a continuum of poses (the platform then moves with the
-            actuators locked; the message names the row).
+            actuators locked; the message names the row): the elbows form a translate of
+            the platform's joint triangle, within 1e-9 L (:meth:`pose_circles`).
 
         Notes
         -----
@@ -702,14 +770,16 @@ class Planar3RRR:
         companion matrix; a root near the unit circle gives alpha, each of the two centres
         where the best separated pair of circles meet at that alpha is refined by Newton's
         method on the three loop equations, and a pose is kept when every loop residual is
-        below :data:`FK_TOL` mm. A pose found twice (a double root, where two assembly modes
-        merge) is kept once: two poses within 1e-6 (mm and rad) of each other count as one.
+        below :attr:`fk_tol` (:data:`FK_RTOL` L). A pose found twice (a double root, where two
+        assembly modes merge) is kept once: two poses within :data:`REPEAT_RTOL` L and
+        :data:`REPEAT_ANGLE` rad of each other count as one. Every tolerance is relative to L,
+        so the robot in other units (every length times 10^k) finds the same poses, scaled.
         Near a singularity of ``A`` the pose is only as well determined as the loops allow
         (about 1e-7 mm where the smallest singular value of ``A`` is 1e-5 of its largest).
         Where two circles coincide (both joints' circles the same at one alpha) the other
         pairs give the centres, so no assembly mode is lost there.
         """
-        theta = finite_array(theta, "theta", shape=("N", 3))
+        theta = _array(theta, "theta", shape=("N", 3))
         within_budget(1000 * theta.shape[0], "theta", "values (about 1000 a row)")
         n = theta.shape[0]
         elbows = self.elbows(theta)
@@ -718,12 +788,13 @@ class Planar3RRR:
         c = self._closure_coefficients(M)[:, :4]  # (N, 4): c_0 .. c_3
         scale = np.abs(c).max(axis=1)
         size = np.max(np.abs(M), axis=(1, 2)) + self.r / self.L + 1.0
-        flat = scale <= 1e-12 * size**6
+        flat = (scale <= 1e-12 * size**6) | _continuum(M, self.r / self.L)
         if flat.any():
             k = int(np.flatnonzero(flat)[0])
             raise ValueError(
                 f"theta (row {k}) {theta[k].tolist()} admits a continuum of poses: "
-                "the platform moves with the actuators locked"
+                "the platform moves with the actuators locked (pose_circles describes "
+                "where the three circles coincide)"
             )
         c = c / scale[:, None]
         # z^3 F(alpha) = sum_m c_{m-3} z^m, c_{-k} = conj(c_k): degree 6 in z = e^{i alpha}
@@ -745,8 +816,8 @@ class Planar3RRR:
         poses[..., :2] = poses[..., :2] * self.L + middle
         found = np.isfinite(poses[..., 0])
         residual = self.loop_residuals(np.where(found[..., None], poses, 0.0), theta[:, None])
-        found &= residual.max(axis=-1) < FK_TOL
-        found &= ~_repeats(poses, found)
+        found &= residual.max(axis=-1) < self.fk_tol
+        found &= ~_repeats(poses, found, REPEAT_RTOL * self.L)
         if np.any(found.sum(axis=1) > 6):
             k = int(np.flatnonzero(found.sum(axis=1) > 6)[0])
             raise ValueError(
@@ -831,7 +902,7 @@ class Planar3RRR:
         >>> bool(np.abs(poses - pose).max(axis=1).min() < 1e-9)
         True
         """
-        theta = finite_array(theta, "theta", shape=(3,))
+        theta = _array(theta, "theta", shape=(3,))
         if mode is not None:
             mode = _check_mode(mode)
         found = self.fk_batch(theta[None])
@@ -840,6 +911,90 @@ class Planar3RRR:
             keep = [self.working_mode(p, theta) == mode for p in poses]
             poses = poses[np.array(keep, dtype=bool)]
         return poses
+
+    def pose_circles(self, samples=3600):
+        """The actuated angles at which the forward kinematics has a continuum of poses, and
+        the circle of poses of each (:class:`PoseCircle`).
+
+        Each leg holds the platform's centre on the circle of radius L about q_i(alpha) =
+        M_i + r (cos phi_i, sin phi_i). When the three q_i coincide at one alpha (a point
+        Q), every centre at distance L from Q closes all three loops: the platform translates
+        on that circle at the fixed orientation alpha, its distal links parallel, and
+        :meth:`fk_batch` refuses these angles. The elbows are then M_i = Q - r u_i(alpha), so
+        Q lies at distance S_i from c_i(alpha) = PB_i + r u_i(alpha) for every leg: Q is where
+        the circles (c_A, S_A) and (c_B, S_B) meet, and alpha a root of
+        f(alpha) = |Q(alpha) - c_C(alpha)| - S_C. The roots are bracketed on ``samples``
+        orientations over a full turn (each of the two intersections Q) and refined with
+        Brent's method to 1e-14 rad. Equivalently, the elbows form a translate of the
+        platform's joint triangle, M_i = Q - r u_i(alpha). A root where f only touches zero
+        without changing sign is not found. The work is in units of L, so the robot in other
+        units gives the same angles and the circles scaled.
+
+        Parameters
+        ----------
+        samples : int
+            Orientations sampled, 36 to 10^6.
+
+        Returns
+        -------
+        list of PoseCircle
+            Sorted by alpha; empty when the robot has no such angles.
+
+        Raises
+        ------
+        ValueError, TypeError
+            For ``samples`` out of range or not an integer.
+
+        Examples
+        --------
+        >>> circles = Planar3RRR().pose_circles()
+        >>> [round(float(np.degrees(c.alpha)), 2) for c in circles]
+        [-17.01, 17.01]
+        """
+        from scipy.optimize import brentq
+
+        samples = count(samples, "samples", minimum=36, maximum=1_000_000)
+        L = self.L
+        base, S, r = self.base / L, np.asarray(self.S) / L, self.r / L
+
+        def centres(alpha):
+            phi = np.asarray(alpha)[..., None] + PHI_OFFSETS
+            return base + r * np.stack([np.cos(phi), np.sin(phi)], axis=-1)  # (..., 3, 2)
+
+        def meet(alpha, side):
+            c = centres(alpha)
+            d = c[..., 1, :] - c[..., 0, :]
+            dist = np.hypot(d[..., 0], d[..., 1])
+            along = (dist**2 + S[0] ** 2 - S[1] ** 2) / (2 * np.maximum(dist, 1e-300))
+            h2 = S[0] ** 2 - along**2
+            h = np.sqrt(np.where(h2 >= 0, h2, np.nan))
+            unit = d / np.maximum(dist, 1e-300)[..., None]
+            perp = np.stack([-unit[..., 1], unit[..., 0]], axis=-1)
+            Q = c[..., 0, :] + along[..., None] * unit + (side * h)[..., None] * perp
+            gap = Q - c[..., 2, :]
+            return np.hypot(gap[..., 0], gap[..., 1]) - S[2], Q
+
+        grid = -np.pi + 2 * np.pi * np.arange(samples + 1) / samples
+        found = []
+        for side in (1.0, -1.0):
+            f, _ = meet(grid, side)
+            change = np.isfinite(f[:-1]) & np.isfinite(f[1:]) & (np.sign(f[:-1]) != np.sign(f[1:]))
+            for k in np.flatnonzero(change):
+                a = brentq(
+                    lambda x, side=side: float(meet(x, side)[0]), grid[k], grid[k + 1], xtol=1e-14
+                )
+                found.append((float(dh.wrap(a)), side))
+        circles = []
+        for alpha, side in sorted(found):
+            if any(abs(dh.wrap(alpha - c.alpha)) < 1e-9 for c in circles):
+                continue  # one root seen from both ends of the turn
+            _, Q = meet(alpha, side)
+            phi = alpha + PHI_OFFSETS
+            M = Q - r * np.stack([np.cos(phi), np.sin(phi)], axis=-1)  # elbows, units of L
+            v = M - base
+            theta = np.arctan2(v[:, 1], v[:, 0])
+            circles.append(PoseCircle(theta, Q * L, L, alpha))
+        return circles
 
     def loop_residuals(self, poses, theta):
         """How far each leg's loop is from closing: ``| |PP_i - M_i| - L |``.
@@ -863,9 +1018,9 @@ class Planar3RRR:
         >>> bool(robot.loop_residuals(pose, robot.ik(pose, mode="+++").theta).max() < 1e-9)
         True
         """
-        poses = finite_array(poses, "poses", last=3)
+        poses = _array(poses, "poses", last=3)
         P = self.platform(poses)
-        w = P - self.elbows(finite_array(theta, "theta", last=3))
+        w = P - self.elbows(_array(theta, "theta", last=3))
         return np.abs(np.hypot(w[..., 0], w[..., 1]) - self.L)
 
 
@@ -888,13 +1043,27 @@ def _check_mode(mode):
     return tuple(int(b) for b in branches)
 
 
-def _repeats(poses, found, tol=1e-6):
-    """(N, K) bool: slots whose pose lies within ``tol`` (mm and rad) of a found pose in an
-    earlier slot of its row (a root found twice)."""
+def _continuum(M, r, tol=1e-9):
+    """(N,) bool: rows of elbows M (N, 3, 2) [units of L] that form a translate of the
+    platform's joint triangle, M_i = Q - r u_i(alpha) for one Q and alpha (within ``tol``):
+    the three circles that hold the platform's centre then coincide at that alpha, and every
+    centre at distance L from Q closes the loops (see ``Planar3RRR.pose_circles``)."""
+    z = (M[..., 0] - M[..., 0].mean(axis=-1, keepdims=True)) + 1j * (
+        M[..., 1] - M[..., 1].mean(axis=-1, keepdims=True)
+    )  # elbows about their mean, as complex numbers
+    shape = -r * np.exp(1j * PHI_OFFSETS)  # -r u_i(0)
+    turn = (z * np.conj(shape)).sum(axis=-1) / (3 * r * r)  # best e^{i alpha}, least squares
+    turn = turn / np.maximum(np.abs(turn), 1e-300)
+    return np.abs(z - turn[..., None] * shape).max(axis=-1) <= tol
+
+
+def _repeats(poses, found, tol):
+    """(N, K) bool: slots whose pose lies within ``tol`` (mm) and ``REPEAT_ANGLE`` (rad) of a
+    found pose in an earlier slot of its row (a root found twice)."""
     dxy = np.linalg.norm(poses[:, :, None, :2] - poses[:, None, :, :2], axis=-1)
     with np.errstate(invalid="ignore"):
         dalpha = np.abs(np.angle(np.exp(1j * (poses[:, :, None, 2] - poses[:, None, :, 2]))))
-    close = (dxy < tol) & (dalpha < tol) & found[:, None, :] & found[:, :, None]
+    close = (dxy < tol) & (dalpha < REPEAT_ANGLE) & found[:, None, :] & found[:, :, None]
     earlier = np.tril(np.ones(close.shape[1:], bool), k=-1)  # [j, i]: i < j
     return np.any(close & earlier, axis=-1)
 

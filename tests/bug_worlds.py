@@ -7,6 +7,8 @@ with start and goal at least the safety distance 0.1 (plus a margin) from every 
 import numpy as np
 from shapely.geometry import Point, Polygon
 
+from lib import bug
+
 SAFETY = 0.1
 
 
@@ -173,3 +175,9 @@ def world(family, seed):
         if ends_clear(obstacles, start, goal) and np.linalg.norm(goal - start) > 1.0:
             return obstacles, start, goal
     raise RuntimeError(f"no clear start and goal for {family} {seed}")
+
+
+def elongated_convex(seed):
+    """``bug.elongated_convex_world(seed)`` as (obstacles, start, goal)."""
+    w = bug.elongated_convex_world(seed)
+    return list(w.obstacles), w.start, w.goal

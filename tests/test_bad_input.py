@@ -52,6 +52,7 @@ RECORDS = {
     "lib.lynxmotion.PitchArcs",
     "lib.parallel.AssemblyModes",
     "lib.parallel.LegAngles",
+    "lib.parallel.PoseCircle",
     "lib.parallel.SingularityMap",
     "lib.parallel.Workspace",
     "lib.trajectory.BlendProfile",
@@ -81,12 +82,14 @@ RECORD_INSTANCES = {
     "lib.lynxmotion.IKSolutions": lambda: lynxmotion.ik_batch([[0.2, 0.0, 0.1]] * 2, -1.0),
     "lib.lynxmotion.IKExplanation": lambda: lynxmotion.ik_explain([0.3, 0.0, 0.3], 0.0),
     "lib.lynxmotion.PitchArcs": lambda: lynxmotion.pitch_arcs([0.2, 0.0, 0.1]),
+    "lib.parallel.PoseCircle": lambda: ROBOT.pose_circles()[0],
     "lib.bug.result.BugResult": lambda: bug.bug1(SMALL, [1.0, 1.0], [6.0, 6.0]),
     "lib.bug.experiments.Experiment": lambda: EXPERIMENT,
     # the planners' shared machinery, made as the planners make it (from bug.setup)
     "lib.bug.geometry.Geometry": lambda: SETUP.geometry,
     "lib.bug.geometry.Ring": lambda: SETUP.geometry.rings[0],
     "lib.bug.result.Recorder": lambda: bug.Recorder(SETUP.start),
+    "lib.bug.geometry.Setup": lambda: SETUP,
 }
 
 #: a valid value for each parameter name (a callable: a fresh value per call)
@@ -147,6 +150,8 @@ BASE = {
     "i": lambda: 2,
     "k": lambda: 1,
     "sensor_range": lambda: 1.0,
+    "ends": lambda: True,
+    "run": lambda: SETUP,
     # the planners' shared machinery (lib.bug.geometry, planners, result, sensor)
     "geo": lambda: SETUP.geometry,
     "rec": lambda: bug.Recorder(SETUP.start),
@@ -236,6 +241,11 @@ OVERRIDE = {
         "mode": lambda: bug.MOTION_TO_GOAL,
     },
     "lib.bug.result.Recorder.arrive": {"mode": lambda: bug.MOTION_TO_GOAL},
+    "lib.bug.result.vocabulary": {
+        "value": lambda: "blocked",
+        "kind": lambda: bug.Cause,
+        "name": lambda: "value",
+    },
     "lib.bug.sensor.cast_rays": {"x": lambda: np.array([1.0, 1.0])},
     "lib.bug.experiments.run_experiment": {"names": lambda: ["Bug2"]},
     "lib.bug.experiments.Experiment.less": {"a": lambda: "Bug2", "b": lambda: "TB R=1"},
@@ -257,6 +267,10 @@ OVERRIDE = {
     "lib.bug.checks.fast_point": {"name": lambda: "value"},
     "lib.bug.checks.points": {"name": lambda: "value"},
     "lib.bug.checks.sensor_range": {"value": lambda: 1.0},
+    "lib.bug.checks.world_array": {"name": lambda: "value"},
+    "lib.bug.checks.world_point": {"name": lambda: "value"},
+    "lib.bug.checks.world_positive": {"value": lambda: 0.5, "name": lambda: "value"},
+    "lib.bug.checks.world_range": {"value": lambda: 1.0},
 }
 
 #: the argument a message names where it is not the parameter's own name: a check of the bug
@@ -264,6 +278,7 @@ OVERRIDE = {
 NAMED_AS = {
     ("lib.bug.checks.seed", "value"): "seed",
     ("lib.bug.checks.sensor_range", "value"): "sensor_range",
+    ("lib.bug.checks.world_range", "value"): "sensor_range",
 }
 
 #: probes that fail because of lib.bug's own code, each "qualified name:parameter": the

@@ -5,7 +5,8 @@ A world is a list of polygon obstacles, each a ``(k, 2)`` array of vertices, plu
 a goal; lengths are in the world's own unit. Obstacles may touch or overlap: the robot then
 meets their union. The rooms:
 
-- ``worlds``: ``World``, the named worlds and the random obstacle generator;
+- ``worlds``: ``World``, the named worlds, the random obstacle generator and the
+  elongated convex obstacles (``elongated_convex_world``);
 - ``sensor``: the exact ray-cast ``scan``, the report's sampled sensor (``sampled_scan``) and
   the intervals of continuity (``endpoints``);
 - ``checks``: the input checks of the bug package (on top of ``lib._checks``);
@@ -15,7 +16,8 @@ meets their union. The rooms:
 - ``tangent``: ``tangent_bug``;
 - ``shortest``: ``shortest_path``, the yardstick;
 - ``registry``: ``PLANNERS``, ``SENSING_RANGES`` and ``run_planners``;
-- ``result``: ``BugResult``, ``Recorder`` and the causes of mode switches.
+- ``result``: ``BugResult``, ``Recorder`` and the vocabulary (StrEnums): ``Mode``, ``Cause``
+  (of a mode switch), ``Status`` (how a run ended), ``Phase`` (a planner's state within a mode).
 
 Everything public is re-exported here: ``from lib import bug; bug.tangent_bug(...)``.
 """
@@ -41,10 +43,13 @@ from lib.bug.result import (
     LEAVE_CONDITION,
     LOCAL_MINIMUM,
     LOOP_CLOSED,
-    MODES,
     MOTION_TO_GOAL,
     BugResult,
+    Cause,
+    Mode,
+    Phase,
     Recorder,
+    Status,
 )
 from lib.bug.sensor import cast_rays, endpoints, polygon_edges, ray_hits, sampled_scan, scan
 from lib.bug.shortest import ShortestPath, shortest_path
@@ -52,6 +57,7 @@ from lib.bug.tangent import tangent_bug
 from lib.bug.worlds import (
     WORLDS,
     World,
+    elongated_convex_world,
     empty_world,
     enclosed_world,
     random_obstacles,
@@ -67,7 +73,6 @@ __all__ = [
     "LEAVE_CONDITION",
     "LOCAL_MINIMUM",
     "LOOP_CLOSED",
-    "MODES",
     "MOTION_TO_GOAL",
     "PLANNERS",
     "QUAD_SEGS",
@@ -75,11 +80,15 @@ __all__ = [
     "WORK_LIMIT",
     "WORLDS",
     "BugResult",
+    "Cause",
     "Geometry",
+    "Mode",
+    "Phase",
     "Recorder",
     "Ring",
     "Setup",
     "ShortestPath",
+    "Status",
     "World",
     "bug1",
     "bug2",
@@ -89,6 +98,7 @@ __all__ = [
     "clearance",
     "clearance_tolerance",
     "direction_rule",
+    "elongated_convex_world",
     "empty_world",
     "enclosed_world",
     "endpoints",

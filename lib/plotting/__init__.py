@@ -60,7 +60,9 @@ from lib.plotting.parallel import (
     animate_parallel,
     assemblies_figure,
     draw_parallel,
+    draw_pose_circle,
     parallel_modes_figure,
+    pose_circle_figure,
     singularity_figure,
     workspaces_figure,
 )
@@ -99,6 +101,8 @@ __all__ = [
     "LEG_COLOURS",
     "PLATFORM_COLOUR",
     "draw_parallel",
+    "draw_pose_circle",
+    "pose_circle_figure",
     "parallel_modes_figure",
     "assemblies_figure",
     "workspaces_figure",
