@@ -777,7 +777,8 @@ class Planar3RRR:
         Near a singularity of ``A`` the pose is only as well determined as the loops allow
         (about 1e-7 mm where the smallest singular value of ``A`` is 1e-5 of its largest).
         Where two circles coincide (both joints' circles the same at one alpha) the other
-        pairs give the centres, so no assembly mode is lost there.
+        pairs give the centres, so no assembly mode is lost there; where all three coincide
+        the angles admit a continuum of poses (:meth:`pose_circles`), which is refused.
         """
         theta = _array(theta, "theta", shape=("N", 3))
         within_budget(1000 * theta.shape[0], "theta", "values (about 1000 a row)")

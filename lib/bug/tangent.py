@@ -449,8 +449,11 @@ def tangent_bug(
       leaving rule are checked there and not only at the step's ends;
     - a range below ``step`` runs as ``sensor_range=0`` (see above);
     - a point of the followed ring counts as seen (for d_reach) only if the segment to it
-      does not run along the grown boundary: a ray grazing an edge meets the obstacle at
-      the edge's near end, as for the endpoints.
+      does not run along the grown boundary (a ray grazing an edge meets the obstacle at
+      the edge's near end, as eq. 3.1 gives it for the endpoints: no departure);
+    - leaving takes steps of its own: when d_reach < d_followed the robot steps straight
+      for the point that met the rule until it is nearer the goal than d_followed was, then
+      resumes motion to goal.
 
     Where the heuristic's first choice is the longer way round an obstacle the robot goes
     that way: Choset's rule, not the shortest path.

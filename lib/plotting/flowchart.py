@@ -263,11 +263,17 @@ TANGENT_BUG_FLOW = (
         "no": 1,
     },
     {
-        "text": "boundary following: follow the obstacle's safety band; d_followed = least "
-        "distance to the goal seen on it; d_reach = least distance to the goal of what "
-        "is in view"
+        "text": "boundary following: follow the obstacle's safety band, sensing; d_followed = "
+        "least distance to the goal seen on it; d_reach = least distance to the goal of the "
+        "followed ring's points in sight within R, and of T"
     },
-    {"text": "d_reach >= d_followed (nothing closer in view)?", "kind": "decision", "no": 3},
+    {"text": "short of the goal?", "kind": "decision", "no": "stop: the goal is reached"},
+    {
+        "text": "d_reach >= d_followed (nothing closer in view)? If not, leave: step straight "
+        "for that point until nearer the goal than d_followed",
+        "kind": "decision",
+        "no": 3,
+    },
     {"text": "once round the obstacle?", "kind": "decision", "no": 5},
     {"text": "stop: the goal is unreachable", "kind": "terminal"},
 )
