@@ -18,13 +18,19 @@ reader could not use a control of a panel or a player (tests/browser_input.py): 
 control's label (a button's icon) must be seen at 1280 and at 390 px (drawn in the window, not
 clipped, covered, hidden or transparent, type of at least 12 px, contrast of at least 4.5:1,
 3:1 for large text and icons) and its accessible name hold that label; from the top of the
-page Tab must reach every control in document order, show where the focus is, and the
-control's key (an arrow, Enter or Space) change the drawing or the frame. On a chapter
+page, once it has settled (fonts, images decoded, panels drawn, MathJax's typesetting done:
+nothing is counted before), the first Tab stop must be a skip link to the content, Tab must
+reach each panel's first control within 40 presses and every control in document order,
+show where the focus is, and the control's key (an arrow, Enter or Space) change the drawing
+or the frame. Every wait is on a condition of the page (a promise, an event, a frame drawn),
+bounded, never a fixed sleep. The check runs with Chromium 150 to 156 (SUPPORTED) and
+refuses any other. On a chapter
 page it then opens every worked solution (a dropdown, closed until clicked) and fails when one
 was open before the click, stays closed after it, or holds a figure that does not load, or when
 the page has fewer than four solutions or none with a figure. Full-page screenshots (and, for
 chapters, one with the solutions open), screenshots of each panel before and after a slider
-move, and a report go to ``book/_build/screenshots/``.
+move, and a report go to ``book/_build/screenshots/``; the report gives, per chapter, the Tab
+presses to the first control and the page's height at 1280 and 390 px.
 
 Every page is also read at 1280x900 and on a phone (390x844, touch, a mobile viewport; its own
 context, as cut off). axe-core (pinned, see tests/fetch_axe.py) runs at both sizes with the
@@ -88,9 +94,35 @@ ARGS = [
     "--webrtc-ip-handling-policy=disable_non_proxied_udp",
     "--force-webrtc-ip-handling-policy=disable_non_proxied_udp",
 ]
+# The Chromium versions the check is known to run true with, both ends included: Debian
+# bookworm's 150 (its main suite) and 156 (its security updates). Outside them it refuses to
+# run: a check whose waits a browser answers otherwise could pass or fail by browser.
+SUPPORTED = (150, 156)
+
+
+def supported(version):
+    """The major version of a Chromium version string such as ``"150.0.7871.100"``; a
+    ValueError naming SUPPORTED for one outside it, or one that is not a version."""
+    if not isinstance(version, str):
+        raise TypeError(f"version must be a string, not {type(version).__name__}")
+    major = version.strip().split(".")[0]
+    if not major.isdigit():
+        raise ValueError(f"version {version!r} is not a Chromium version (such as 150.0.7871.100)")
+    if not SUPPORTED[0] <= int(major) <= SUPPORTED[1]:
+        raise ValueError(
+            f"version {version}: the browser check supports Chromium {SUPPORTED[0]} to"
+            f" {SUPPORTED[1]} (Debian bookworm's), not {major}; install one of those (make"
+            " test-browser installs Debian's) or name it with CHROMIUM="
+        )
+    return int(major)
+
+
 # the widget manager's scripts, which no page may ask for (the book does not ship them)
 WIDGET_MANAGER = ("require.js", "embed-amd.js", "@jupyter-widgets/", "jsdeps/")
-SETTLE_MS = 30_000  # the longest a page may take to typeset and render its widgets
+# The longest a page may take to load, typeset and render its widgets, and any one action on
+# it: a bound that only a page that never gets there reaches (a page that does is waited for
+# no longer than it takes), wide enough for a machine whose cores another job keeps busy.
+SETTLE_MS = 120_000
 
 TYPESET = """async () => {
   const nodes = [...document.querySelectorAll('.math')];
@@ -170,7 +202,19 @@ WIDGETS = """() => {
 }"""
 
 
-SOLUTIONS = """async () => {
+# waits until cond() holds, a frame at a time, at most ms: true if it came to hold
+UNTIL = """const until = (cond, ms) => new Promise(done => {
+  const end = performance.now() + ms;
+  const look = () => cond() ? done(true) : performance.now() > end ? done(false)
+                                                                   : requestAnimationFrame(look);
+  look();
+});
+const decoded = images => Promise.race([until(() => false, 10000),
+  Promise.all(images.map(i => i.decode().catch(() => null)))]);"""
+SOLUTIONS = (
+    """async () => {"""
+    + UNTIL
+    + """
   const shown = el => el && el.getClientRects().length > 0 && el.offsetHeight > 0;
   const blocks = [...document.querySelectorAll('div.solution.dropdown')];
   const out = [];
@@ -179,15 +223,15 @@ SOLUTIONS = """async () => {
     const closed = !shown(content);
     const title = b.querySelector('.admonition-title');
     (b.querySelector('button.toggle-button') || title).click();
-    await new Promise(r => setTimeout(r, 400));
+    await until(() => shown(content), 5000);
     const images = [...b.querySelectorAll('img')];
-    await Promise.all(images.map(i => i.complete ? null : new Promise(r => {
-      i.onload = r; i.onerror = r; setTimeout(r, 5000); })));
+    await decoded(images);
     out.push({closed: closed, opened: shown(content), images: images.length,
               loaded: images.filter(i => i.naturalWidth > 0 && shown(i)).length});
   }
   return out;
 }"""
+)
 MIN_SOLUTIONS = 4
 
 
@@ -460,15 +504,20 @@ def overflow_problems(found, size, sideways=False):
 
 
 # every worked solution still closed is opened (one already open is left so); the counts
-OPEN_SOLUTIONS = """async () => {
+OPEN_SOLUTIONS = (
+    """async () => {"""
+    + UNTIL
+    + """
   const shown = el => el && el.getClientRects().length > 0 && el.offsetHeight > 0;
   const blocks = [...document.querySelectorAll('div.solution.dropdown')];
   for (const b of blocks) if (!shown(b.querySelector('section')))
     (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click();
-  await new Promise(r => setTimeout(r, 500));
+  await until(() => blocks.every(b => shown(b.querySelector('section'))), 5000);
+  await decoded(blocks.flatMap(b => [...b.querySelectorAll('img')]));
   return {solutions: blocks.length,
           open: blocks.filter(b => shown(b.querySelector('section'))).length};
 }"""
+)
 OPEN = "with the solutions open"
 
 
@@ -497,7 +546,9 @@ def check_phone(browser, path, axe, shots, name):
     try:
         page.goto(path.as_uri(), wait_until="load")
         wait_loaded(page)
+        unsettled = browser_input.settle(page)
         settle(page, errors)
+        height = page.evaluate(HEIGHT)
         labelled, label_problems = browser_input.labels(page, "390x844")
         violations = run_axe(page, axe)
         page.screenshot(path=shots / f"{name}_phone.png")
@@ -519,6 +570,7 @@ def check_phone(browser, path, axe, shots, name):
                 "inner_width": 0,
             },
             "touched": 0,
+            "height": None,
         }, [f"the phone's check stopped: {first}"]
     context.close()
     problems = network_problems(net) + [f"JavaScript errors on the phone: {errors[:3]}"] * bool(
@@ -526,13 +578,18 @@ def check_phone(browser, path, axe, shots, name):
     )
     problems += axe_problems(violations, "390x844") + open_problems + touch_problems
     problems += label_problems + overflow_problems(found, "390x844", sideways=True)
+    problems += [f"on the phone: {unsettled}"] * bool(unsettled)
     touched = {**touched, "labelled_390": labelled["labelled"]}
     return {
+        "height": height,
         "violations": violations,
         "violations_open": violations_open,
         "overflow": found,
         "touched": touched,
     }, problems
+
+
+HEIGHT = "() => document.documentElement.scrollHeight"  # the settled page's, in CSS px
 
 
 def check_touch(page):
@@ -562,6 +619,7 @@ WEBRTC = """(() => {
       const servers = ((config && config.iceServers) || []).map(s => s.urls);
       window.__bookWebRTC('peer connection to ' + JSON.stringify(servers).slice(0, 100));
       const pc = new Original(config, ...rest);
+      (window.__bookPeers = window.__bookPeers || []).push(pc);
       pc.addEventListener('icecandidate', e => {
         if (e.candidate && e.candidate.candidate)
           window.__bookWebRTC('candidate ' + e.candidate.candidate.slice(0, 80));
@@ -579,6 +637,8 @@ def offline_context(browser, **options):
     """A browser context cut off from the network (see the module's docstring); its
     problems() lists every attempt to reach out."""
     context = browser.new_context(service_workers="block", **options)
+    context.set_default_timeout(SETTLE_MS)  # loads, screenshots, actions: see SETTLE_MS
+    context.set_default_navigation_timeout(SETTLE_MS)
     net = {"failed": [], "widget_requests": [], "sockets": [], "pages": [], "webrtc": []}
     context.expose_binding("__bookWebRTC", lambda source, what: net["webrtc"].append(what))
     context.add_init_script(WEBRTC)
@@ -656,7 +716,7 @@ def settle(page, errors):
                 arg=widgets["views"],
                 timeout=SETTLE_MS,
             )
-            page.wait_for_timeout(500)
+            page.evaluate(browser_input.SETTLE)  # their figures decoded
         except PlaywrightTimeout:
             errors.append(f"widgets still not rendered after {SETTLE_MS / 1000:.0f} s")
         widgets = page.evaluate(WIDGETS)
@@ -681,8 +741,10 @@ def check(browser, path, build, shots, axe):
     page.on("requestfinished", lambda r: loaded.append(r.url))
     page.goto(path.as_uri(), wait_until="load")
     wait_loaded(page)
+    unsettled = browser_input.settle(page)
     math = page.evaluate(TYPESET)
     widgets = settle(page, errors)
+    height = page.evaluate(HEIGHT)
     inputs, input_problems = browser_input.check(page)  # labels, Tab and keys, on a fresh page
     violations = run_axe(page, axe)
     id_problems = duplicate_ids(page, "1280x900")
@@ -703,7 +765,7 @@ def check(browser, path, build, shots, axe):
     overflow = overflowing(page)
     context.close()
 
-    problems = network_problems(net) + id_problems
+    problems = network_problems(net) + id_problems + [unsettled] * bool(unsettled)
     if errors:
         problems.append(f"JavaScript errors: {errors[:3]}")
     if broken_images:
@@ -756,6 +818,7 @@ def check(browser, path, build, shots, axe):
         "overflow": {"1280x900": overflow, "390x844": phone["overflow"]},
         "touched": phone["touched"],
         "input": inputs,
+        "height": {"1280x900": height, "390x844": phone["height"]},
         "files": page_files(path, loaded),
         "html": str(path.resolve()),
         "problems": problems,
@@ -1174,6 +1237,10 @@ def reading_lines(report):
             f" scrolling in their own box; page {found['scroll_width']} px wide"
         )
     lines.append("       " + browser_input.report_line(report["input"], report["touched"]))
+    lines.append(
+        "       page height: "
+        + ", ".join(f"{h} px at {size}" for size, h in report["height"].items())
+    )
     return lines
 
 
@@ -1301,10 +1368,14 @@ SELF_TESTS = {  # page: (body, what must be reported at 1280 px, and at 390 px)
 SELF_TESTS_OUTSIDE = {"wide-header": '<header style="width: 1500px">The header</header>'}
 
 
+ICE_GATHERED = """() => (window.__bookPeers || []).length > 0
+  && window.__bookPeers.every(pc => pc.iceGatheringState === 'complete')"""
+
+
 def reading_problems(browser, path, axe, phone, linger=False):
     """axe (solutions closed, then open), the overflow check and the network block on one
     page at one size, as the book's pages get them; ``linger``: the page keeps its context
-    half a second more, for what it set off (ICE gathering) to be seen."""
+    until its peer connections have gathered their ICE candidates, for them to be seen."""
     options = PHONE if phone else {"viewport": DESKTOP}
     context, net = offline_context(browser, **options)
     page = context.new_page()
@@ -1313,8 +1384,11 @@ def reading_problems(browser, path, axe, phone, linger=False):
     problems = axe_problems(run_axe(page, axe), size) + duplicate_ids(page, size)
     problems += axe_with_solutions_open(page, axe, size)[1]
     problems += overflow_problems(overflowing(page, phone), size, sideways=phone)
-    if linger:
-        page.wait_for_timeout(500)
+    if linger:  # until every peer connection has gathered what it could (with ARGS: nothing)
+        try:
+            page.wait_for_function(ICE_GATHERED, timeout=10_000)
+        except PlaywrightTimeout:
+            problems.append("a peer connection was still gathering ICE candidates after 10 s")
     context.close()
     return problems + network_problems(net)
 
@@ -1422,6 +1496,13 @@ def main(build=Path("book/_build/html")):
             f"CHROMIUM={chromium!r} is not an executable browser: run make test-browser,"
             " which finds one, or set CHROMIUM to a Chromium or Chrome"
         )
+    with sync_playwright() as playwright:
+        version = playwright.chromium.launch(executable_path=chromium, args=ARGS).version
+    try:
+        supported(version)
+    except ValueError as e:
+        sys.exit(f"CHROMIUM={chromium}: {e}")
+    print(f"browser check: Chromium {version}", flush=True)
     axe = fetch_axe.axe_source(fetch_axe.fetch())
     # the book's pages first, the largest first, then the self-test's small pages fill in
     book = [] if only_self_test else sorted(pages(build), key=lambda p: -p.stat().st_size)
@@ -1467,6 +1548,14 @@ def main(build=Path("book/_build/html")):
         )
         lines += panel_lines(r) + reading_lines(r)
         lines += [f"       {problem}" for problem in r["problems"]]
+    lines.append("Tab presses to the first control, and page height at 1280 and at 390 px:")
+    for r in reports:
+        if r["page"].startswith("chapters_"):
+            lines.append(
+                f"  {r['page']}: {r['input']['first_control_press']} presses"
+                f" (each panel's first control at {r['input']['panel_presses']});"
+                f" {r['height']['1280x900']} px and {r['height']['390x844']} px high"
+            )
     text = "\n".join(lines)
     (shots / "report.txt").write_text(text + "\n")
     (shots / "report.json").write_text(json.dumps(reports, indent=1))

@@ -17,8 +17,12 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
   it that lets taps through, a filter or a mask fail). Every control's accessible name, as
   Chromium computes it (its accessibility tree, read over CDP), is not empty and holds the
   visible label's text.
-- ``tab_walk(page)``, at 1280 px: from the top of the page, Tab (at most once per tabbable
-  element of the page, and some) reaches every control, in document order; the focused
+- ``tab_walk(page)``, at 1280 px, once the page has settled (``settle``: fonts, images
+  decoded, every panel and player drawn, MathJax started and every formula typeset): from
+  the top of the page the first Tab stop is a skip link to the content, Tab reaches the first
+  control of every panel within FIRST_CONTROL_PRESSES presses, and (at most once per Tab
+  stop of the settled page, and some) every control, in document order; the page's Tab
+  stops are as many after the walk as before it (else it had not settled); the focused
   control shows an indicator (an outline or a box shadow it does not have unfocused), seen
   in the pixels near it, focused against unfocused (``focus_seen``); and the
   key that operates it (an arrow on a slider or a select, Enter or Space on a button) changes
@@ -55,8 +59,69 @@ from lib import widgets
 from lib.plotting.player import Animation, animation_html
 
 MAX_TABS = 3000  # the Tab walk's bound, whatever the page holds
-TAP_WAIT_MS = 120
+FIRST_CONTROL_PRESSES = 40  # Tab reaches each panel's first control within this many presses
+EVENT_WAIT_MS = 2000  # the longest a key or a tap may take to reach its control
 PLAY_WAIT_MS = 4000  # how long a player that was started may take to show its next frame
+SETTLE_MS = 120_000  # the longest a page may take to settle (below), on a busy machine too
+
+# A page has settled when it has loaded, its fonts are ready, every image not left to load
+# when scrolled to has loaded and is decoded, every panel and player has drawn itself
+# (data-ready), and, where it holds math, MathJax has started, its startup promise has
+# resolved (awaited again while a typesetting chains a new one on it), and every formula is
+# typeset (a .math element without its mjx-container is a typesetting still pending: MathJax
+# 3.2's typesetPromise chains nothing). Nothing is counted on the page, Tab stops above all,
+# before then: MathJax's formulas were Tab stops, and a count taken as it typeset missed them.
+SETTLED = """() => document.readyState === 'complete' && document.fonts.status === 'loaded'
+  && [...document.images].every(i => i.complete || i.loading === 'lazy')
+  && [...document.querySelectorAll('.book-panel, div.animation')]
+       .every(r => r.dataset.ready === 'true')
+  && (!document.querySelector('.math')
+      || !!(window.MathJax && MathJax.startup && MathJax.startup.promise)
+         && [...document.querySelectorAll('.math')].every(m => m.querySelector('mjx-container')))"""
+SETTLE = """async () => {
+  await document.fonts.ready;
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
+    for (let p = null; p !== MathJax.startup.promise;) { p = MathJax.startup.promise; await p; }
+  }
+  await Promise.all([...document.images].filter(i => i.complete || i.loading !== 'lazy')
+                                        .map(i => i.decode().catch(() => null)));
+  await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+}"""
+UNSETTLED = """() => {
+  const out = [];
+  if (document.readyState !== 'complete') out.push('not loaded');
+  if (document.fonts.status !== 'loaded') out.push('fonts loading');
+  const images = [...document.images].filter(i => !i.complete && i.loading !== 'lazy').length;
+  if (images) out.push(images + ' images loading');
+  const roots = [...document.querySelectorAll('.book-panel, div.animation')]
+    .filter(r => r.dataset.ready !== 'true').length;
+  if (roots) out.push(roots + ' panels or players not drawn');
+  const math = [...document.querySelectorAll('.math')]
+    .filter(m => !m.querySelector('mjx-container')).length;
+  if (math) out.push(math + ' formulas untypeset'
+                     + (window.MathJax && MathJax.startup ? '' : ' (MathJax not started)'));
+  return out.join(', ');
+}"""
+# a frame drawn after what a key or a tap set off
+NEXT_FRAME = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
+
+
+def settle(page):
+    """Wait until the page has settled (SETTLED, then SETTLE's promises: what resolves may
+    start more, so until both hold together), at most SETTLE_MS. Returns what was still
+    missing then (a problem of the page), or ''."""
+    for _ in range(5):
+        try:
+            page.wait_for_function(SETTLED, timeout=SETTLE_MS, polling="raf")
+        except Exception:  # noqa: BLE001 - a page that does not settle is the finding
+            return f"the page had not settled after {SETTLE_MS / 1000:.0f} s: " + page.evaluate(
+                UNSETTLED
+            )
+        page.evaluate(SETTLE)
+        if page.evaluate(SETTLED):
+            return ""
+    return "the page did not settle: it kept changing (" + page.evaluate(UNSETTLED) + ")"
+
 
 # Whether a panel's drawing says why a control cannot change it, so that an unchanged drawing
 # is no fault: a line at its foot that names the control (its label's words before a unit in
@@ -651,23 +716,51 @@ FOCUS_STYLE = """e => {
     .join('|');
 }"""
 
+# What Tab may stop on, counted on the settled page: every focusable element shown, and every
+# box that scrolls (Chromium makes a scroller a stop of its own)
+TAB_STOPS = """function tabStops() {
+  return [...document.querySelectorAll('*')].filter(e => e.getClientRects().length && (
+    e.tabIndex >= 0 && !e.disabled || /auto|scroll/.test(getComputedStyle(e).overflow)
+      && (e.scrollWidth > e.clientWidth || e.scrollHeight > e.clientHeight))).length;
+}"""
+
 WALK_START = (
     "() => {"
     + JS
+    + TAB_STOPS
     + """
   const style = """
     + FOCUS_STYLE
     + """;
   window.__inputWalk = controls().map(style);
-  // the page is fresh (the walk runs before any other check touches it): with nothing
-  // focused, the first Tab goes to the first element of the page's focus order
-  if (document.activeElement) document.activeElement.blur();
+  // From the top of the page: where the focus was (even blurred) Tab may start from (on
+  // Chromium 150, after the labels' check, it started mid-page), so the walk starts from a
+  // mark of its own, focused, first in the body and no Tab stop itself (walkEnd removes it)
+  const mark = Object.assign(document.createElement('span'), {id: 'input-walk-start',
+                                                               tabIndex: -1});
+  mark.style.cssText = 'position:absolute;left:0;top:0;width:1px;height:1px;outline:none';
+  document.body.prepend(mark);
+  mark.focus({preventScroll: true});
   window.scrollTo(0, 0);
-  const tabbable = [...document.querySelectorAll('*')].filter(e => e.tabIndex >= 0
-    && !e.disabled && e.getClientRects().length).length;
-  return {controls: window.__inputWalk.length, tabbable};
+  return {controls: window.__inputWalk.length, tabbable: tabStops(),
+          panels: [...document.querySelectorAll('.book-panel')].map(p => p.dataset.kind)};
 }"""
 )
+
+# the first Tab stop of the page: a skip link, to the element that holds the content?
+SKIP_LINK = """() => {
+  const e = document.activeElement;
+  const href = e && e.tagName === 'A' ? e.getAttribute('href') || '' : '';
+  const target = href.length > 1 && href.startsWith('#')
+    ? document.getElementById(decodeURIComponent(href.slice(1))) : null;
+  const content = document.querySelector('article') || document.querySelector('main');
+  const ok = !!(target && content && (target.contains(content)
+                                      || target.matches('main, [role=main]')));
+  const name = !e || e === document.body ? 'nothing'
+    : `${e.tagName.toLowerCase()} ${JSON.stringify((e.textContent || '').trim().slice(0, 40))}`
+      + (href ? ` to ${href}` : '');
+  return {ok, name};
+}"""
 
 WALK_AT = (
     "() => {"
@@ -680,24 +773,32 @@ WALK_AT = (
   const k = controls().indexOf(e);
   const outside = !e || e === document.body || e === document.documentElement;
   if (k < 0) return {k, outside};
+  const panel = [...document.querySelectorAll('.book-panel')].indexOf(e.closest('.book-panel'));
   const s = getComputedStyle(e);
   const outline = s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 1
                   && rgba(s.outlineColor)[3] > 0;
   const shadow = s.boxShadow !== 'none';
-  return {k, outside, where: where(e), style: style(e), unfocused: window.__inputWalk[k],
+  return {k, outside, panel, where: where(e), style: style(e), unfocused: window.__inputWalk[k],
           indicator: (outline || shadow) && style(e) !== window.__inputWalk[k]};
 }"""
 )
 
-WALK_END = """() => {
+WALK_END = (
+    "() => {"
+    + TAB_STOPS
+    + """
   delete window.__inputWalk;
+  const mark = document.getElementById('input-walk-start');
+  if (mark) mark.remove();
   document.querySelectorAll('div.animation button[data-act="play"]').forEach(b => {
     if (b.getAttribute('aria-label') === 'Pause') b.click(); });
   if (document.activeElement) document.activeElement.blur();
   window.scrollTo(0, 0);
   const s = document.getElementById('input-still');
   if (s) s.remove();
+  return tabStops();
 }"""
+)
 
 
 def _changed(before, after):
@@ -732,14 +833,14 @@ def _operate(page, k, info, act_on, how):
         if paused["playing"] != "Play":
             return f"{info['where']}: {how} a second time did not pause it"
         return None
-    page.wait_for_timeout(20)
+    page.evaluate(NEXT_FRAME)
     after = page.evaluate(PICTURE, k)
     if not _changed(before, after):
         act_on("back")
         thing = "frame" if info["act"] else "picture"
         return f"{info['where']}: {how} changed nothing (its {thing} is the same)"
     if act_on("back"):
-        page.wait_for_timeout(20)
+        page.evaluate(NEXT_FRAME)
         back = page.evaluate(PICTURE, k)
         if back["shown"] != before["shown"]:
             return (
@@ -802,21 +903,35 @@ def focus_seen(page):
 
 
 def tab_walk(page):
-    """Tab from the top of the page through it: every control reached, in document order,
-    with a focus indicator, and operated by its key. Returns (report, problems)."""
+    """Tab from the top of the settled page (``settle``) through it: the first stop a skip
+    link to the content, each panel's first control within FIRST_CONTROL_PRESSES presses,
+    every control reached, in document order, with a focus indicator, and operated by its
+    key; the page's Tab stops the same after the walk as before it. Returns (report,
+    problems)."""
+    unsettled = settle(page)
     start = page.evaluate(WALK_START)
     n = start["controls"]
     bound = min(start["tabbable"] + 20, MAX_TABS)
-    reached, problems, presses = [], [], 0
+    reached, problems, presses, first_press = [], [unsettled] * bool(unsettled), 0, {}
+    skip, first_control = None, None
+    if not n:  # a page without controls: its first stop only
+        page.keyboard.press("Tab")
+        skip = page.evaluate(SKIP_LINK)
     while n and presses < bound and len(reached) < n:
         page.keyboard.press("Tab")
         presses += 1
+        if skip is None:
+            skip = page.evaluate(SKIP_LINK)
         at = page.evaluate(WALK_AT)
         if at["outside"] and presses > 1:
             break  # past the end of the page
         if at["k"] < 0 or at["k"] in reached:
             continue
         k = at["k"]
+        if at["panel"] >= 0:
+            first_press.setdefault(at["panel"], presses)
+        if first_control is None:
+            first_control = presses
         if reached and k < max(reached):
             problems.append(f"{at['where']}: reached by Tab out of document order")
         reached.append(k)
@@ -842,14 +957,39 @@ def tab_walk(page):
         found = _operate_twice(page, k, press, f"its key ({key})")
         if found:
             problems.append(found)
+    if skip and not skip["ok"]:
+        problems.append(
+            f"the first Tab stop is not a skip link to the content: it is {skip['name']}"
+        )
+    for panel, kind in enumerate(start["panels"]):
+        at = first_press.get(panel)
+        if at is None or at > FIRST_CONTROL_PRESSES:
+            problems.append(
+                f"panel {panel} ({kind}): its first control is reached by Tab"
+                + (f" at press {at}" if at else " at no press")
+                + f" from the top of the page, past {FIRST_CONTROL_PRESSES}"
+            )
     missing = page.evaluate(
         "ks => {" + JS + "; return ks.map(k => where(controls()[k])); }",
         [k for k in range(n) if k not in reached],
     )
     problems += [f"{m}: unreachable by Tab ({presses} presses from the top)" for m in missing]
     problems += declared(page, n, "the Tab walk")
-    page.evaluate(WALK_END)
-    return {"controls": n, "tabbed": len(reached), "presses": presses}, problems
+    after = page.evaluate(WALK_END)
+    if after != start["tabbable"]:
+        problems.append(
+            f"the page had {start['tabbable']} Tab stops when the walk began and {after} after"
+            " it: it changed under the walk"
+        )
+    report = {
+        "controls": n,
+        "tabbed": len(reached),
+        "presses": presses,
+        "tab_stops": start["tabbable"],
+        "first_control_press": first_control,
+        "panel_presses": [first_press.get(p) for p in range(len(start["panels"]))],
+    }
+    return report, problems
 
 
 def check(page, size="1280x900"):
@@ -876,6 +1016,30 @@ TAP_POINT = (
     return {why: `the tapped point is under another element (${hit ? hit.tagName.toLowerCase()
             + '.' + String(hit.className).split(' ')[0] : 'none'})`};
   return {x: px, y: py};
+}"""
+)
+
+
+# the events a tap on control k has delivered to it (TAP_ARM), and whether the one it must
+# deliver (a slider's input, a button's click, a select's focus) has come, or a panel's
+# drawing changed
+TAP_ARM = (
+    "k => {"
+    + JS
+    + """
+  const c = controls()[k];
+  window.__inputGot = [];
+  for (const t of ['click', 'input', 'focus'])
+    c.addEventListener(t, () => window.__inputGot.push(t), {once: true});
+}"""
+)
+TAP_ARRIVED = (
+    "([k, src, want]) => {"
+    + JS
+    + """
+  const c = controls()[k];
+  return window.__inputGot.includes(want) || want === 'focus' && document.activeElement === c
+    || src !== null && picture(c).shown !== src;
 }"""
 )
 
@@ -910,18 +1074,23 @@ def check_touch(page):
                 at.update(point_for(k, info))
             if at.get("why"):
                 return False  # the picture stays the same: reported as such
+            want = (
+                "input"
+                if info["type"] == "range"
+                else ("focus" if info["tag"] == "select" else "click")
+            )
+            page.evaluate(TAP_ARM, k)
             page.touchscreen.tap(at["x"], at["y"])
-            if step == "key" and not info["act"]:  # a panel's control: until it draws anew
-                try:
-                    page.wait_for_function(
-                        "([k, src]) => {" + JS + "; return picture(controls()[k]).shown !== src; }",
-                        arg=[k, info["before"]["shown"]],
-                        timeout=TAP_WAIT_MS,
-                    )
-                except Exception:  # noqa: BLE001 - unchanged: _operate reports it
-                    pass
-            else:  # a player's button (which may be playing already) has its time
-                page.wait_for_timeout(TAP_WAIT_MS)
+            try:  # until the tap's event reaches the control (a panel's: or it draws anew)
+                page.wait_for_function(
+                    TAP_ARRIVED,
+                    arg=[k, None if info["act"] else info["before"]["shown"], want],
+                    timeout=EVENT_WAIT_MS,
+                    polling="raf",
+                )
+            except Exception:  # noqa: BLE001 - it never came: _operate reports the tap
+                pass
+            page.evaluate(NEXT_FRAME)
             if info["tag"] == "select" and step == "key":
                 # a tap opens the phone's own list of options, which a page cannot reach;
                 # the tap must have focused the select, then the next option is picked
@@ -950,10 +1119,49 @@ def check_touch(page):
 # (what is added to the clean page, where it is checked, what must be reported).
 
 LABEL_AT = ("labels 1280", "labels 390")
+# COUNT formulas before the panel, left as TeX until a MathJax that starts 1.5 s after the
+# page has loaded typesets them, 0.5 s later, each as a Tab stop
+LATE_MATH = r"""<script>
+const math = document.createElement('p');
+for (let i = 0; i < COUNT; i++) {
+  const m = Object.assign(document.createElement('span'), {className: 'math',
+                                                           textContent: `\\(q_{${i}}\\)`});
+  math.append(m, ' ');
+}
+document.querySelector('.book-panel').before(math);
+addEventListener('load', () => setTimeout(() => {
+  let typeset;
+  window.MathJax = {startup: {promise: new Promise(r => { typeset = r; })}};
+  setTimeout(() => {
+    math.querySelectorAll('.math').forEach((m, i) => {
+      m.innerHTML = `<mjx-container tabindex="0" role="math" aria-label="q ${i}">q${i}`
+                    + '</mjx-container>';
+    });
+    typeset();
+  }, 500);
+}, 1500));
+</script>"""
 EVERY_RUN = ("labels 1280", "labels 390", "tab", "touch")
 SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_test_parts)
     "clean": ("", EVERY_RUN, None),
     "clean-scenes": ("", EVERY_RUN, None, "scenes"),
+    # formulas MathJax typesets late, each a Tab stop (as MathJax's default made them): every
+    # check waits for them; 30 of them leave the panel's first control within reach of Tab,
+    # 45 put it past FIRST_CONTROL_PRESSES, which only a walk that waited finds
+    "clean-late-math": (LATE_MATH.replace("COUNT", "30"), EVERY_RUN, None),
+    "late-math-far": (LATE_MATH.replace("COUNT", "45"), ("tab",), "past 40"),
+    "tab-first-control-far": (  # 45 links before the panel
+        "<script>document.querySelector('.book-panel').before(...Array.from({length: 45},"
+        " (_, i) => Object.assign(document.createElement('a'), {href: '#end',"
+        " textContent: 'link ' + i + ' '})))</script>",
+        ("tab",),
+        "past 40",
+    ),
+    "no-skip-link": (
+        "<script>document.querySelector('a.skip').remove()</script>",
+        ("tab",),
+        'the first Tab stop is not a skip link to the content: it is a "link" to #end',
+    ),
     "scenes-dead": (  # each scene writes its title: an explanation, but of nothing
         "<script>document.querySelector('.book-panel').addEventListener('input',"
         " e => e.stopImmediatePropagation(), true)</script>",
@@ -1233,7 +1441,8 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
 
 SELF_TEST_PAGE = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1"><title>{name}</title>
-</head><body><main><h1>{name}</h1><article><p>A page of the self-test, with a
+</head><body><a class="skip" href="#content">Skip to the content</a><main id="content">
+<h1>{name}</h1><article><p>A page of the self-test, with a
 <a href="#end">link</a> before its panel.</p>{panel}<p>And a player.</p>{player}
 <p id="end">The end.</p></article></main><script>{script}</script>{fault}</body></html>"""
 
@@ -1276,16 +1485,14 @@ def _run_check(new_context, path, run):
     try:
         page = context.new_page()
         page.goto(path.as_uri(), wait_until="load")
-        page.wait_for_function(
-            "() => [...document.querySelectorAll('.book-panel, div.animation')]"
-            ".every(r => r.dataset.ready === 'true')",
-            timeout=10_000,
-        )
-        if run.startswith("labels"):
-            return labels(page, run.split()[1])[1]
         if run == "tab":
-            return tab_walk(page)[1]
-        return check_touch(page)[1]
+            return tab_walk(page)[1]  # it settles the page itself
+        unsettled = settle(page)
+        if run.startswith("labels"):
+            found = labels(page, run.split()[1])[1]
+        else:
+            found = check_touch(page)[1]
+        return [unsettled] * bool(unsettled) + found
     finally:
         context.close()
 
@@ -1330,6 +1537,8 @@ def report_line(desktop, phone):
         + (f", icons {icons}:1" if icons else "")
         + (f", smallest type {desktop['smallest_type_px']:g} px)" if least else "")
         + f" and {phone['labelled_390']} at 390 px; {desktop['tabbed']} of"
-        f" {desktop['controls']} reached by Tab ({desktop['presses']} presses) and worked by"
-        f" key; {phone['tapped']} of {phone['controls']} tapped on the phone"
+        f" {desktop['controls']} reached by Tab ({desktop['presses']} presses of"
+        f" {desktop['tab_stops']} stops; the first control at press"
+        f" {desktop['first_control_press']}, each panel's at {desktop['panel_presses']}) and"
+        f" worked by key; {phone['tapped']} of {phone['controls']} tapped on the phone"
     )
