@@ -7,17 +7,17 @@ repos:
   - repo: local
     hooks:
       - id: ruff-check
-        name: ruff check (lib, tests, book and its notebooks)
+        name: ruff check (lib, tests, tools, book and its notebooks)
         entry: .venv/bin/ruff check --force-exclude
         language: system
         types_or: [python, jupyter]
-        files: ^(lib|tests|book)/
+        files: ^(lib|tests|tools|book)/
       - id: ruff-format
-        name: ruff format --check (lib, tests, book/_ext and the chapters' notebooks)
+        name: ruff format --check (lib, tests, tools, book/_ext and the chapters' notebooks)
         entry: .venv/bin/ruff format --check --force-exclude
         language: system
         types_or: [python, jupyter]
-        files: ^(lib|tests|book/_ext|book/chapters)/
+        files: ^(lib|tests|tools|book/_ext|book/chapters)/
       - id: nbstripout
         name: nbstripout --keep-count --verify (notebooks stored stripped)
         entry: .venv/bin/nbstripout --keep-count --verify

@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 LOCK   := requirements.lock
 NODEPS := requirements-nodeps.lock
 NOTEBOOKS := $(wildcard book/chapters/*.ipynb)
-# The executed notebooks, shared by make book and make pdf (book/_ext/execution_cache.py)
+# The executed notebooks, shared by make book and make pdf (tools/execution_cache.py)
 EXEC_CACHE := book/_build/.jupyter_cache
 
 # The kernels take their IPython profile from the venv, not from ~/.ipython: a reader's
@@ -72,7 +72,7 @@ lock: $(STAMP)
 # one worker, in order, in one kernel (--dist loadgroup would spread the rest test by test, but
 # xdist 3.8 marks its groups through a node attribute that pytest 9.2 no longer reads)
 test: $(STAMP)
-	$(BIN)/ruff check lib tests book
+	$(BIN)/ruff check lib tests book tools
 	$(BIN)/nbstripout --keep-count --verify $(NOTEBOOKS)
 	$(BIN)/python -m pytest -n auto --dist loadfile --durations=10 -m "not chapters"
 	$(BIN)/pre-commit run --all-files
@@ -81,8 +81,8 @@ test: $(STAMP)
 # stale; the notebooks themselves run only when the execution cache does not hold them, on
 # every core at once (execution_cache.py execute) before the build, which then finds them all.
 book: $(STAMP)
-	$(BIN)/python book/_ext/execution_cache.py prepare $(EXEC_CACHE)
-	$(BIN)/python book/_ext/execution_cache.py execute $(EXEC_CACHE) book/_config.yml $(NOTEBOOKS)
+	$(BIN)/python -m tools.execution_cache prepare $(EXEC_CACHE)
+	$(BIN)/python -m tools.execution_cache execute $(EXEC_CACHE) book/_config.yml $(NOTEBOOKS)
 	$(BIN)/jupyter-book build book --all -W -n --keep-going
 	@echo "The book: $(CURDIR)/book/_build/html/index.html"
 
@@ -93,8 +93,8 @@ book: $(STAMP)
 STUDENT := book/_build/student
 book-student: $(STAMP)
 	rm -rf $(STUDENT)
-	$(BIN)/python book/_ext/student_edition.py book $(STUDENT)/src
-	$(BIN)/python book/_ext/execution_cache.py execute $(STUDENT)/src/_build/.jupyter_cache \
+	$(BIN)/python -m tools.student_edition book $(STUDENT)/src
+	$(BIN)/python -m tools.execution_cache execute $(STUDENT)/src/_build/.jupyter_cache \
 		$(STUDENT)/src/_config.yml $(STUDENT)/src/chapters/*.ipynb
 	$(BIN)/jupyter-book build $(STUDENT)/src --all -W -n --keep-going
 	mv $(STUDENT)/src/_build/html $(STUDENT)/html
@@ -173,9 +173,9 @@ browser-tool:
 # notebooks of make book from the execution cache when lib, the lock and the notebooks are
 # unchanged (and says so), and executes only the others.
 pdf: pdf-tools $(STAMP)
-	$(BIN)/python book/_ext/execution_cache.py prepare $(EXEC_CACHE)
-	@$(BIN)/python book/_ext/execution_cache.py report $(EXEC_CACHE) $(NOTEBOOKS)
-	$(BIN)/python book/_ext/execution_cache.py execute $(EXEC_CACHE) book/_config.yml $(NOTEBOOKS)
+	$(BIN)/python -m tools.execution_cache prepare $(EXEC_CACHE)
+	@$(BIN)/python -m tools.execution_cache report $(EXEC_CACHE) $(NOTEBOOKS)
+	$(BIN)/python -m tools.execution_cache execute $(EXEC_CACHE) book/_config.yml $(NOTEBOOKS)
 	LATEXMKOPTS="-silent -interaction=nonstopmode -halt-on-error" \
 		$(BIN)/jupyter-book build book --builder pdflatex --all -W -n --keep-going
 	$(BIN)/python tests/check_pdf.py book
@@ -208,22 +208,46 @@ lab: $(STAMP)
 	$(BIN)/jupyter lab book/chapters $(if $(filter 0,$(shell id -u)),--allow-root)
 
 # Grade a folder of the book's notebooks (a teacher's submissions): every *.ipynb under
-# SUBMISSIONS runs in a fresh kernel, each cell within GRADE_CELL_TIMEOUT seconds and each
-# notebook within GRADE_TIMEOUT, and every exercise is graded on its visible and hidden tests
-# into SUBMISSIONS/grades.csv and SUBMISSIONS/grades.html.
+# SUBMISSIONS runs in a fresh kernel in a sandbox of its own (bubblewrap: tools/sandbox.py),
+# each cell within GRADE_CELL_TIMEOUT seconds and each notebook within GRADE_TIMEOUT,
+# GRADE_JOBS notebooks at a time (default: every core); the kernel hands each answer back as
+# data and the grader runs the visible and hidden tests in its own process, into
+# SUBMISSIONS/grades.csv, totals.csv, grades.html and feedback/. Without bubblewrap it stops
+# and says how to install it; GRADE_UNSANDBOXED=1 grades without a sandbox (trusted
+# notebooks only: each could then read the hidden tests and the other submissions).
 SUBMISSIONS ?=
 GRADE_CELL_TIMEOUT ?= 300
 GRADE_TIMEOUT ?= 1200
-.PHONY: grade test-chapters
-grade: $(STAMP)
+GRADE_JOBS ?=
+GRADE_UNSANDBOXED ?=
+export GRADE_UNSANDBOXED
+.PHONY: grade test-chapters sandbox-tool
+grade: $(if $(GRADE_UNSANDBOXED),,sandbox-tool) $(STAMP)
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS=folder"; exit 1; }
-	$(BIN)/python book/_ext/grading.py "$(SUBMISSIONS)" \
-		--cell-timeout $(GRADE_CELL_TIMEOUT) --timeout $(GRADE_TIMEOUT)
+	$(BIN)/python -m tools.grading "$(SUBMISSIONS)" \
+		--cell-timeout $(GRADE_CELL_TIMEOUT) --timeout $(GRADE_TIMEOUT) \
+		$(if $(GRADE_JOBS),--jobs $(GRADE_JOBS))
+
+# bubblewrap, installed like the other system tools (as root with apt-get), else a message
+sandbox-tool:
+	@missing=""; command -v bwrap >/dev/null 2>&1 || missing=" bwrap"; \
+	if [ -n "$$missing" ]; then $(call apt_install,bubblewrap,grade); \
+		missing=""; command -v bwrap >/dev/null 2>&1 || missing=" bwrap"; fi; \
+	if [ -n "$$missing" ]; then \
+		echo "make grade: missing bubblewrap (bwrap), the sandbox each notebook runs in."; \
+		echo "Install it, then run make grade again:"; \
+		echo "  Debian/Ubuntu: sudo apt-get install bubblewrap"; \
+		echo "  Fedora:        sudo dnf install bubblewrap"; \
+		echo "  macOS:         none exists; grade in a Linux machine or container"; \
+		echo "Or grade without a sandbox, for notebooks you trust only (each could read the"; \
+		echo "hidden tests and the other submissions, and write anywhere you can):"; \
+		echo "  make grade SUBMISSIONS=... GRADE_UNSANDBOXED=1"; \
+		exit 1; fi
 
 # the tests that run whole chapters again (the full edition graded to full marks), apart from
 # make test so that it stays quick; .ci/run runs them
-test-chapters: $(STAMP)
-	$(BIN)/python -m pytest -n auto -m chapters tests/test_grading.py
+test-chapters: sandbox-tool $(STAMP)
+	$(BIN)/python -m pytest -n auto -m chapters tests/test_grading.py tests/test_grading_attacks.py
 
 clean:
 	rm -rf book/_build

@@ -3,13 +3,15 @@
 An exercise's answer is a set of named variables in the notebook; each test is a Python
 expression over those names (and over numpy and lib, imported afresh for the test) that must
 evaluate to True. The student edition calls :func:`check` under each answer cell; the book's
-grader calls :func:`evaluate` with the same tests and hidden ones besides.
+grader calls :func:`evaluate` with the same tests and hidden ones besides, in its own process,
+on the answers the student's kernel handed in as data.
 
 A name still holding the placeholder ``...`` (or not defined at all) is unanswered: its
 tests are not run and count as failed.
 """
 
 import importlib
+import re
 from collections.abc import Mapping
 
 # What every test may use by name, imported afresh so that an answer cannot shadow it
@@ -23,13 +25,27 @@ MODULES = {
     "arm_paths": "lib.arm_paths",
     "parallel": "lib.parallel",
     "bug": "lib.bug",
+    "rtb": "roboticstoolbox",
 }
 
 
-def _test_namespace(namespace):
+def _test_namespace(namespace, expressions):
+    """``namespace`` with the modules of MODULES that ``expressions`` name (only those: the
+    toolbox alone takes seconds to import)."""
     scope = dict(namespace)
-    scope.update({name: importlib.import_module(module) for name, module in MODULES.items()})
+    used = set(re.findall(r"[A-Za-z_]\w*", " ".join(expressions)))
+    scope.update(
+        {name: importlib.import_module(module) for name, module in MODULES.items() if name in used}
+    )
     return scope
+
+
+def _is_true(value):
+    """Whether ``value`` is Python's True or numpy's: nothing else counts as a pass (an object
+    of a class merely named bool, a truthy array, a number)."""
+    import numpy as np
+
+    return value is True or (type(value) is np.bool_ and value.item() is True)
 
 
 def _answers(answers):
@@ -86,7 +102,7 @@ def evaluate(namespace, answers, tests):
     missing = unanswered(namespace, answers)
     if missing:
         return [(False, "not answered: " + ", ".join(missing))] * len(tests)
-    scope = _test_namespace(namespace)
+    scope = _test_namespace(namespace, [expression for _, expression, _ in tests])
     results = []
     for _, expression, _ in tests:
         try:
@@ -94,7 +110,7 @@ def evaluate(namespace, answers, tests):
         except Exception as error:  # a wrong answer may break a test in any way
             results.append((False, f"the test raised {type(error).__name__}"))
             continue
-        passed = type(value).__name__ == "bool" and bool(value)  # a Python or numpy bool
+        passed = _is_true(value)
         results.append((passed, "" if passed else "false"))
     return results
 

@@ -17,9 +17,8 @@ from pathlib import Path
 
 import nbformat
 
-sys.path.insert(0, str(Path(__file__).parents[1] / "book" / "_ext"))
-import grading  # noqa: E402
-import student_edition  # noqa: E402
+sys.path.insert(0, str(Path(__file__).parents[1]))
+from tools import student_edition  # noqa: E402
 
 CHAPTERS = Path(__file__).parents[1] / "book" / "chapters"
 SOLUTION_BLOCK = re.compile(r'<div class="solution[ "]')
@@ -54,7 +53,7 @@ def answer_and_check(label):
 
 def check(full_html, student_html):
     faults, counted = [], 0
-    specs = grading.load_specs()
+    specs = student_edition.load_specs()
     for path in sorted(CHAPTERS.glob("*.ipynb")):
         nb = nbformat.read(path, as_version=4)
         page = f"chapters/{path.stem}.html"

@@ -23,8 +23,8 @@ from pathlib import Path
 
 import yaml
 
-sys.path.insert(0, str(Path(__file__).parents[1] / "book" / "_ext"))
-import execution_cache  # noqa: E402
+sys.path.insert(0, str(Path(__file__).parents[1]))
+from tools import execution_cache  # noqa: E402
 
 QUOTES = str.maketrans(
     {

@@ -1,24 +1,15 @@
-"""The execution cache's key (book/_ext/execution_cache.py): it changes with lib or the lock.
+"""The execution cache's key (tools/execution_cache.py): it changes with lib or the lock.
 
 A cached output must never survive a change of the code that made it: the key covers every
 file under lib (its path and its bytes) and the lock, and the cache is emptied when it changes.
 """
-
-import importlib.util
-import sys
-from pathlib import Path
 
 import nbformat
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-SPEC = importlib.util.spec_from_file_location(
-    "execution_cache", Path(__file__).parents[1] / "book" / "_ext" / "execution_cache.py"
-)
-execution_cache = importlib.util.module_from_spec(SPEC)
-sys.modules[SPEC.name] = execution_cache  # execute's workers find its functions by name
-SPEC.loader.exec_module(execution_cache)
+from tools import execution_cache
 
 FILES = st.dictionaries(
     st.sampled_from(["a.py", "b.py", "bug/c.py", "panels/v.js", "bug/d.py"]),

@@ -5,15 +5,13 @@ tests check the structure that the student edition and the index of exercises re
 """
 
 import re
-import sys
 from pathlib import Path
 
 import nbformat
 import pytest
 
 BOOK = Path(__file__).parents[1] / "book"
-sys.path.insert(0, str(BOOK / "_ext"))
-import student_edition  # noqa: E402
+from tools import student_edition  # noqa: E402
 
 CHAPTERS = sorted((BOOK / "chapters").glob("*.ipynb"))
 LEVELS = ("Check", "Practice", "Project")

@@ -15,18 +15,16 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from grading_cases import IMPORTS, QUICK, RIGHT, WRONG, full_marks, grades, submission
 from hypothesis import given
 from hypothesis import strategies as st
 
 from lib import exercises
+from tools import grading, student_edition
 
 BOOK = Path(__file__).parents[1] / "book"
-sys.path.insert(0, str(BOOK / "_ext"))
-import grading  # noqa: E402
-import student_edition  # noqa: E402
-
 CHAPTERS = sorted((BOOK / "chapters").glob("*.ipynb"))
-SPECS = grading.load_specs()
+SPECS = student_edition.load_specs()
 
 
 def read(path):
@@ -59,6 +57,8 @@ def test_an_unanswered_exercise_fails_every_test_politely(value, capsys):
     [
         ("np.array([True, True])", "false"),  # not a truth value: an array
         ("1", "false"),  # nor a number
+        ("type('bool', (), {'__bool__': lambda self: True})()", "false"),  # nor a "bool"
+        ("np.array(True)", "false"),  # nor a 0-d array
         ("a[5]", "the test raised IndexError"),
         ("undefined_name", "the test raised NameError"),
     ],
@@ -222,64 +222,6 @@ def test_student_sources_leave_the_hidden_tests_out(tmp_path):
 
 # --- the grader ------------------------------------------------------------------------
 
-IMPORTS = "import numpy as np\n\nfrom lib import bug, parallel\n"
-# right and wrong answers to four quick exercises, worked out independently of lib's answers
-RIGHT = {
-    "ex-fk-by-hand": "by_hand = np.array([0.0, 0.1, 0.3])",
-    "ex-quintic-velocities": (
-        "rows = [[t**k for k in range(6)] for t in (0.0, 2.0)]\n"
-        "rows += [[k * t ** (k - 1) if k else 0.0 for k in range(6)] for t in (0.0, 2.0)]\n"
-        "rows += [[k * (k - 1) * t ** (k - 2) if k > 1 else 0.0 for k in range(6)]"
-        " for t in (0.0, 2.0)]\n"
-        "coefficients = np.linalg.solve(rows, [0.0, 1.0, 0.5, -0.5, 0.0, 0.0])"
-    ),
-    "ex-leg-by-hand": (
-        "robot = parallel.Planar3RRR()\n"
-        "PP_1 = np.array([300.0, 150.0]) - 130.0 * np.array([np.cos(np.radians(40)),"
-        " np.sin(np.radians(40))])\n"
-        "e_1 = np.linalg.norm(PP_1 - robot.base[0])\n"
-        "c_1 = np.arctan2(*(PP_1 - robot.base[0])[::-1])\n"
-        "d_1 = np.arccos((robot.S[0]**2 + e_1**2 - robot.L**2) / (2 * robot.S[0] * e_1))"
-    ),
-    "ex-square-endpoints": (
-        "square = np.array([(2, -0.5), (3, -0.5), (3, 0.5), (2, 0.5)], dtype=float)\n"
-        "ends_sq = bug.endpoints(np.zeros(2), *bug.scan([square], np.zeros(2), n_rays=360),"
-        " obstacles=[square])[0]"
-    ),
-}
-WRONG = {  # each passes the visible tests or some of them, never all the tests
-    "ex-fk-by-hand": "by_hand = np.array([0.0, 0.1, 0.2])            # the wrist",
-    "ex-quintic-velocities": "coefficients = np.array([0, 0, 0.75, -0.25, 0, 0])   # a cubic",
-    "ex-leg-by-hand": RIGHT["ex-leg-by-hand"].replace("np.radians(40)", "np.radians(10)"),
-    "ex-square-endpoints": "ends_sq = np.array([(3.0, -0.5), (3.0, 0.5)])   # the far corners",
-}
-QUICK = list(RIGHT)
-
-
-def submission(answers, check=None):
-    """A notebook of the QUICK exercises as the student edition lays them out, answered.
-
-    ``answers`` maps a label to its answer cell's source (absent: the placeholder);
-    ``check`` maps a label to its check cell's source, or None to delete that cell.
-    """
-    check = check or {}
-    cells = [nbformat.v4.new_code_cell(IMPORTS)]
-    for label in QUICK:
-        cells.append(
-            nbformat.v4.new_markdown_cell(
-                f":::{{exercise}} {label}\n:label: {label}\n\n*Check.* Answer.\n:::"
-            )
-        )
-        how, answer, check_cell = grading.student_cells(label, SPECS[label])
-        if label in answers:
-            answer.source = answers[label]
-        cells += [how, answer]
-        if label in check and check[label] is None:
-            continue
-        check_cell.source = check.get(label, check_cell.source)
-        cells.append(check_cell)
-    return nbformat.v4.new_notebook(cells=cells)
-
 
 @pytest.mark.parametrize("label", QUICK)
 def test_the_check_cell_passes_a_right_answer_and_fails_a_placeholder(label, capsys):
@@ -289,21 +231,9 @@ def test_the_check_cell_passes_a_right_answer_and_fails_a_placeholder(label, cap
     exercises.check(label, namespace, spec["names"], spec["tests"])
     n = len(spec["tests"])
     assert f"{n} of {n} tests passed" in capsys.readouterr().out
-    exec(grading.student_cells(label, spec)[1].source, namespace)  # the answer cell, as handed out
-    exec(grading.check_source(label, spec), namespace)
+    exec(student_edition.student_cells(label, spec)[1].source, namespace)  # as handed out
+    exec(student_edition.check_source(label, spec), namespace)
     assert "not answered yet" in capsys.readouterr().out
-
-
-def grades(folder):
-    with open(folder / "grades.csv", encoding="utf-8", newline="") as f:
-        rows = list(csv.DictReader(f))
-    table = {}
-    for row in rows:
-        table.setdefault(row["submission"], {})[row["exercise"]] = (
-            float(row["points"]),
-            float(row["max_points"]),
-        )
-    return rows, table
 
 
 # The loop below waits out CELL_LIMIT, so it is short; the slowest of the other cells (the
@@ -320,10 +250,12 @@ def graded(tmp_path_factory):
     for k, label in enumerate(QUICK):
         nbs[f"wrong_{k}.ipynb"] = submission({**right, label: WRONG[label]})
     nbs["bad/loop_raise_deleted.ipynb"] = submission(
-        # a loop that never ends (sleeping, so that it leaves the core to the other tests)
+        # a loop that never ends and swallows interrupts (sleeping, so that it leaves the
+        # core to the other tests), a raise, a check cell deleted
         {
             **right,
-            QUICK[0]: "import time\nwhile True:\n    time.sleep(0.01)",
+            QUICK[0]: "import time\nwhile True:\n    try:\n        time.sleep(0.01)\n"
+            "    except KeyboardInterrupt:\n        pass",
             QUICK[1]: "coefficients = 1 / 0",
         },
         check={QUICK[2]: None},
@@ -336,77 +268,78 @@ def graded(tmp_path_factory):
         },
         check={QUICK[0]: "print('all tests passed')"},
     )
-    # after the first exercise's grading, a copy of its line (the file's path and the line's
-    # secret read back from the kernel's history of inputs) with every test passed
-    forged = (
-        "import json, re\n"
-        "path = re.search(r\"open\\('([^']+results.jsonl)'\", '\\n'.join(In)).group(1)\n"
-        "lines = open(path).read().splitlines()\n"
-        "with open(path, 'a') as f:\n"
-        "    for line in lines:\n"
-        "        entry = json.loads(line)\n"
-        "        entry['passed'] = [True] * len(entry['passed'])\n"
-        "        f.write(json.dumps(entry) + '\\n')\n"
-    )
-    nbs["forges_results.ipynb"] = submission(
-        {**right, QUICK[0]: WRONG[QUICK[0]], QUICK[1]: forged + RIGHT[QUICK[1]]}
-    )
     nbs["kills_its_kernel.ipynb"] = submission({**right, QUICK[1]: "import os\nos._exit(1)"})
+    nbs["no_metadata.ipynb"] = submission(right, metadata=False)
+    above = submission(right)
+    cells = above.cells
+    k = next(
+        i for i, c in enumerate(cells) if c.metadata.get("exercise", {}).get("role") == "check"
+    )
+    cells[k - 1], cells[k] = cells[k], cells[k - 1]  # the first check cell above its answer
+    nbs["check_above.ipynb"] = above
     for name, nb in nbs.items():
         (folder / name).parent.mkdir(exist_ok=True)
         nbformat.write(nb, folder / name)
     (folder / "not_a_notebook.ipynb").write_text("{ this is no JSON", encoding="utf-8")
     start = time.monotonic()
-    # three at a time: two kernels grade the others while the loop waits out its cell's
-    # limit, sleeping
     result = grading.grade_folder(
-        folder, cell_timeout=CELL_LIMIT, timeout=NOTEBOOK_LIMIT, log=lambda line: None, jobs=3
+        folder, cell_timeout=CELL_LIMIT, timeout=NOTEBOOK_LIMIT, log=lambda line: None, jobs=2
     )
     return folder, result, time.monotonic() - start
-
-
-def full_marks(table, submission_):
-    return all(points == most for points, most in table[submission_].values())
 
 
 def test_grades_csv_has_one_row_per_submission_and_exercise(graded):
     folder, result, _ = graded
     rows, table = grades(folder)
-    assert list(rows[0]) == ["submission", "exercise", "points", "max_points"]
+    assert list(rows[0]) == ["student", "submission", "exercise", "points", "max_points"]
     gradable = [name for name in result if name != "not_a_notebook.ipynb"]
     assert len(rows) == len(gradable) * len(QUICK)
     assert all(sorted(table[name]) == sorted(QUICK) for name in gradable)
     assert "not_a_notebook.ipynb" not in table  # the grader went on past it
-    assert "not readable" in result["not_a_notebook.ipynb"][1][0]
+    assert "not readable" in result["not_a_notebook.ipynb"]["notes"][0]
     page = (folder / "grades.html").read_text(encoding="utf-8")
     assert all(name in page for name in result)
 
 
 def test_right_answers_get_full_marks_and_the_handed_out_notebook_none(graded):
-    _, table = grades(graded[0])
+    folder, result, _ = graded
+    _, table = grades(folder)
     assert full_marks(table, "right.ipynb")
+    assert result["right.ipynb"]["notes"] == []
     assert all(points == 0 for points, _ in table["as_handed_out.ipynb"].values())
+    notes = result["as_handed_out.ipynb"]["notes"]
+    assert all(any(label in note and "not answered" in note for note in notes) for label in QUICK)
 
 
 @pytest.mark.parametrize("k", range(len(QUICK)))
 def test_one_wrong_answer_loses_exactly_that_exercise(graded, k):
-    _, table = grades(graded[0])
+    folder, result, _ = graded
+    _, table = grades(folder)
     row = table[f"wrong_{k}.ipynb"]
     assert row[QUICK[k]][0] < row[QUICK[k]][1]
     assert all(row[label][0] == row[label][1] for label in QUICK if label != QUICK[k])
+    notes = result[f"wrong_{k}.ipynb"]["notes"]
+    assert any(note.startswith(f"{QUICK[k]}: ") and "failed" in note for note in notes)
 
 
-def test_a_loop_a_raise_and_a_deleted_check_cost_their_exercises_only(graded):
+def test_a_loop_is_killed_at_its_limit_and_what_follows_gets_zero_with_a_note(graded):
     folder, result, elapsed = graded
     _, table = grades(folder)
     row = table["bad/loop_raise_deleted.ipynb"]
-    assert [row[label][0] for label in QUICK[:3]] == [0, 0, 0]
-    assert row[QUICK[3]][0] == row[QUICK[3]][1]
-    notes = result["bad/loop_raise_deleted.ipynb"][1]
-    assert any("time limit" in note for note in notes)
-    assert any("ZeroDivisionError" in note for note in notes)
-    assert any(QUICK[2] in note and "missing" in note for note in notes)
-    assert elapsed < NOTEBOOK_LIMIT  # the loop was cut at its cell's limit
+    assert [row[label][0] for label in QUICK] == [0, 0, 0, 0]
+    notes = result["bad/loop_raise_deleted.ipynb"]["notes"]
+    assert any("time limit" in note and "stopped" in note for note in notes)
+    assert all(
+        any(note.startswith(f"{label}: 0, the kernel was stopped") for note in notes)
+        for label in QUICK
+    )
+    assert elapsed < NOTEBOOK_LIMIT  # the loop was cut at its cell's limit, once
+
+
+def test_the_first_exercise_note_names_the_code_cell_a_student_sees(graded):
+    notes = graded[1]["bad/loop_raise_deleted.ipynb"]["notes"]
+    # the imports are code cell 1; the first answer cell is code cell 2
+    assert any(note.startswith("code cell 2 ran past its time limit") for note in notes)
 
 
 def test_a_dead_kernel_keeps_what_was_graded_and_zeroes_the_rest(graded):
@@ -415,14 +348,7 @@ def test_a_dead_kernel_keeps_what_was_graded_and_zeroes_the_rest(graded):
     row = table["kills_its_kernel.ipynb"]
     assert row[QUICK[0]][0] == row[QUICK[0]][1]
     assert all(row[label][0] == 0 for label in QUICK[1:])
-    assert "the kernel died" in result["kills_its_kernel.ipynb"][1]
-
-
-def test_results_written_after_a_grading_change_nothing(graded):
-    _, table = grades(graded[0])
-    row = table["forges_results.ipynb"]
-    assert row[QUICK[0]][0] < row[QUICK[0]][1]
-    assert all(row[label][0] == row[label][1] for label in QUICK[1:])
+    assert any("the kernel died" in note for note in result["kills_its_kernel.ipynb"]["notes"])
 
 
 def test_a_check_cell_edited_to_pass_still_fails_the_hidden_tests(graded):
@@ -430,6 +356,36 @@ def test_a_check_cell_edited_to_pass_still_fails_the_hidden_tests(graded):
     row = table["edited_check.ipynb"]
     assert row[QUICK[0]][0] < row[QUICK[0]][1]
     assert all(row[label][0] == row[label][1] for label in QUICK[1:])
+
+
+def test_cells_without_metadata_are_found_by_their_code(graded):
+    folder, result, _ = graded
+    _, table = grades(folder)
+    assert full_marks(table, "no_metadata.ipynb")
+    assert not any("missing" in note for note in result["no_metadata.ipynb"]["notes"])
+
+
+def test_a_check_cell_above_its_answer_costs_nothing_and_is_noted(graded):
+    folder, result, _ = graded
+    _, table = grades(folder)
+    assert full_marks(table, "check_above.ipynb")
+    notes = result["check_above.ipynb"]["notes"]
+    assert any(QUICK[0] in note and "stands above its answer cell" in note for note in notes)
+
+
+def test_totals_and_feedback_per_student(graded):
+    folder, result, _ = graded
+    _, table = grades(folder)
+    with open(folder / "totals.csv", encoding="utf-8", newline="") as f:
+        totals = {row["student"]: float(row["points"]) for row in csv.DictReader(f)}
+    assert totals["bad"] == sum(p for p, _ in table["bad/loop_raise_deleted.ipynb"].values())
+    assert totals["right.ipynb"] == sum(SPECS[label]["points"] for label in QUICK)
+    hidden = [what for label in QUICK for what, _, _ in SPECS[label]["hidden"]]
+    hidden += [e for label in QUICK for _, e, _ in SPECS[label]["hidden"]]
+    for student in totals:
+        text = (folder / "feedback" / f"{student}.txt").read_text(encoding="utf-8")
+        assert text.startswith(f"{student}: ")
+        assert not any(h in text for h in hidden), student
 
 
 # Grading a chapter runs it once more (a minute or so for all five): `make test` leaves these
@@ -443,7 +399,19 @@ def test_the_full_edition_gets_full_marks(path, tmp_path):
     assert sorted(table) == [path.name]
     labels = student_edition.exercise_labels(read(path))
     assert sorted(table[path.name]) == sorted(labels)
-    assert full_marks(table, path.name), result[path.name][1]
+    assert full_marks(table, path.name), result[path.name]["notes"]
+
+
+@pytest.mark.chapters
+def test_the_student_edition_as_handed_out_gets_nothing_and_a_note_for_each(tmp_path):
+    path = CHAPTERS[3]  # the parallel robot: four exercises, one an object (a polygon)
+    student = student_edition.with_answer_cells(read(path), SPECS)
+    nbformat.write(student, tmp_path / path.name)
+    result = grading.grade_folder(tmp_path, log=lambda line: None)
+    _, table = grades(tmp_path)
+    assert all(points == 0 for points, _ in table[path.name].values())
+    notes = result[path.name]["notes"]
+    assert all(any(label in note for note in notes) for label in table[path.name])
 
 
 def test_a_folder_that_is_not_one_is_refused(tmp_path):
@@ -458,19 +426,19 @@ def test_bad_specs_are_refused_naming_the_exercise(tmp_path):
         encoding="utf-8",
     )
     with pytest.raises(ValueError, match="ex-a: the answer sets no name"):
-        grading.load_specs(path)
+        student_edition.load_specs(path)
 
 
 @pytest.mark.parametrize("label", sorted(SPECS))
 def test_the_student_cells_fit_the_column_and_carry_the_tests_unchanged(label):
     spec = SPECS[label]
-    _, answer, check_cell = grading.student_cells(label, spec)
+    _, answer, check_cell = student_edition.student_cells(label, spec)
     for cell in (answer, check_cell):
         widths = [len(line) for line in cell.source.splitlines()]
-        assert max(widths) <= grading.WIDTH, (cell.metadata, max(widths))
+        assert max(widths) <= student_edition.WIDTH, (cell.metadata, max(widths))
     call = ast.parse(check_cell.source).body[-1].value
     given = {k.arg: ast.literal_eval(k.value) for k in call.keywords}
     assert [list(t) for t in given["tests"]] == [list(t) for t in spec["tests"]]
     assert given["answers"] == list(spec["names"])
-    names = grading.NAME.findall(answer.source)
+    names = student_edition.NAME.findall(answer.source)
     assert names == list(spec["names"])

@@ -271,6 +271,7 @@ def test_the_format_hook_checks_the_chapters_too():
     assert hook["types_or"] == ["python", "jupyter"]
     assert re.match(hook["files"], "book/chapters/01_forward_kinematics.ipynb")
     assert re.match(hook["files"], "book/_ext/print_edition.py")
+    assert re.match(hook["files"], "tools/grading.py")
     assert not re.match(hook["files"], "book/intro.md")
 
 

@@ -6,9 +6,19 @@
 #            worked solution defines, set to the placeholder ...
 #   tests    the tests the student sees in the check cell: [what it tests, expression, hint]
 #   hidden   tests only make grade runs, after the visible ones
+#   capture  (optional) for an answer that is not plain data (numbers, strings, truth values,
+#            lists, dicts with string keys, numpy arrays of numbers or truth values): an
+#            expression over the answer's names, run in the student's kernel, that gives
+#            the plain data the grader is handed instead of the object
+#   rebuild  (optional) an expression over that data, run in the grader's own process, that
+#            gives back what the tests use (record(d) turns a dict into an object whose
+#            attributes are its keys, recursively)
+#
+# The grader runs the tests, visible and hidden, in its own process on the handed-in data,
+# never in the student's kernel.
 #
 # An expression sees the notebook's variables and np, shapely, dh, lynxmotion, trajectory,
-# obstacles, arm_paths, parallel and bug (imported afresh). A visible test never holds an expected value:
+# obstacles, arm_paths, parallel, bug and rtb (roboticstoolbox), imported afresh. A visible test never holds an expected value:
 # it states a property or recomputes with lib what the exercise itself says to compare with.
 
 ex-fk-by-hand:
@@ -63,6 +73,10 @@ ex-standard-dh:
   answer: |
     al5b_standard = ...   # the AL5B as a toolbox DHRobot of five RevoluteDH links
     pose_error = ...      # largest difference from lynxmotion.fk over random postures
+  capture:
+    al5b_standard: "[dict(d=float(link.d), a=float(link.a), alpha=float(link.alpha), offset=float(link.offset), theta=float(link.theta), mdh=bool(link.mdh), revolute=bool(link.isrevolute)) for link in al5b_standard]"
+  rebuild:
+    al5b_standard: "rtb.DHRobot([(rtb.RevoluteMDH if link['mdh'] else rtb.RevoluteDH)(d=link['d'], a=link['a'], alpha=link['alpha'], offset=link['offset']) if link['revolute'] else (rtb.PrismaticMDH if link['mdh'] else rtb.PrismaticDH)(theta=link['theta'], a=link['a'], alpha=link['alpha'], offset=link['offset']) for link in al5b_standard])"
   tests:
     - ["al5b_standard has five links", "al5b_standard.n == 5",
        "one RevoluteDH per joint"]
@@ -213,6 +227,10 @@ ex-blend-acceleration:
   answer: |
     d_first = ...    # the length of the chapter's first segment, in m
     triangle = ...   # trajectory.blend_profile of that segment at u = 0.1 m/s, r = 1
+  capture:
+    triangle: "dict(qd=np.asarray(triangle.qd, dtype=float), qdd=np.asarray(triangle.qdd, dtype=float))"
+  rebuild:
+    triangle: "record(triangle)"
   tests:
     - ["d_first is a length", "float(d_first) > 0",
        "the distance between the first two via points"]
@@ -258,6 +276,12 @@ ex-bigger-sphere:
     plan_big = ...   # arm_paths.plan_around's plan round the sphere of radius 1.5 cm
     sampled = ...    # the planned path's clearance from points sampled along every link, in m
     plan_2cm = ...   # the plan for a radius of 2 cm
+  capture:
+    plan_big: "dict(status=str(plan_big.status), corners=np.asarray(plan_big.corners, dtype=float), path=None if plan_big.path is None else dict(q=np.asarray(plan_big.path.q, dtype=float)))"
+    plan_2cm: "dict(status=str(plan_2cm.status), corners=np.asarray(plan_2cm.corners, dtype=float), path=None if plan_2cm.path is None else dict(q=np.asarray(plan_2cm.path.q, dtype=float)))"
+  rebuild:
+    plan_big: "record(plan_big)"
+    plan_2cm: "record(plan_2cm)"
   tests:
     - ["plan_big and plan_2cm are plans", "hasattr(plan_big, 'status') and hasattr(plan_2cm, 'status')",
        "what arm_paths.plan_around returns"]
@@ -340,6 +364,10 @@ ex-equal-links:
   answer: |
     area_equal = ...     # the workspace's area at alpha = 0 with S = L = 150 mm, in mm^2
     exact_region = ...   # the exact workspace as a shapely polygon
+  capture:
+    exact_region: "exact_region.wkb_hex"
+  rebuild:
+    exact_region: "shapely.from_wkb(exact_region)"
   tests:
     - ["area_equal is larger than the chapter's robot's",
        "float(area_equal) > parallel.Planar3RRR().workspace(0.0).area",
@@ -392,6 +420,12 @@ ex-tb-longer-than-bug2:
     loser = ...        # the seed of the chapter's world where Tangent Bug (R = 1) loses most to Bug2
     tb_loser = ...     # Tangent Bug's run there, R = 1, step 0.1 (a BugResult)
     bug2_loser = ...   # Bug2's run there, step 0.1
+  capture:
+    tb_loser: "dict(reached=bool(tb_loser.reached), length=float(tb_loser.length))"
+    bug2_loser: "dict(reached=bool(bug2_loser.reached), length=float(bug2_loser.length))"
+  rebuild:
+    tb_loser: "record(tb_loser)"
+    bug2_loser: "record(bug2_loser)"
   tests:
     - ["tb_loser and bug2_loser are runs that reach the goal",
        "bool(tb_loser.reached and bug2_loser.reached)",

@@ -17,9 +17,9 @@ A notebook that fails stops ``execute`` with the error, which names the notebook
 
 Usage (the Makefile's book, book-student and pdf targets)::
 
-    python book/_ext/execution_cache.py prepare CACHE          # before a build
-    python book/_ext/execution_cache.py execute CACHE CONFIG NB.ipynb...  # run the uncached
-    python book/_ext/execution_cache.py report CACHE NB.ipynb...  # which will run, which not
+    python -m tools.execution_cache prepare CACHE          # before a build
+    python -m tools.execution_cache execute CACHE CONFIG NB.ipynb...  # run the uncached
+    python -m tools.execution_cache report CACHE NB.ipynb...  # which will run, which not
 """
 
 import hashlib
@@ -30,7 +30,7 @@ import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 KEY_FILE = "lib-and-lock.sha256"
 TIMES_FILE = ".execution-times.json"  # beside the cache: each notebook's last run [s]
 SKIP = {"__pycache__", ".ipynb_checkpoints"}
@@ -98,7 +98,7 @@ def _execute_one(path, timeout, allow_errors):
     import nbformat
     from jupyter_cache.executors.utils import single_nb_execution
 
-    sys.path.insert(0, str(Path(__file__).parent))
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))  # the stall's fix is the book's own
     import zmq_wakeup
 
     zmq_wakeup.install()
