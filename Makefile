@@ -71,7 +71,7 @@ lock: $(STAMP)
 # pytest-xdist runs the tests on every core; --dist loadfile keeps each notebook's cells on
 # one worker, in order, in one kernel (--dist loadgroup would spread the rest test by test, but
 # xdist 3.8 marks its groups through a node attribute that pytest 9.2 no longer reads)
-test: $(STAMP)
+test: sandbox-tool $(STAMP)
 	$(BIN)/ruff check lib tests book tools
 	$(BIN)/nbstripout --keep-count --verify $(NOTEBOOKS)
 	$(BIN)/python -m pytest -n auto --dist loadfile --durations=10 -m "not chapters"
@@ -228,13 +228,15 @@ grade: $(if $(GRADE_UNSANDBOXED),,sandbox-tool) $(STAMP)
 		--cell-timeout $(GRADE_CELL_TIMEOUT) --timeout $(GRADE_TIMEOUT) \
 		$(if $(GRADE_JOBS),--jobs $(GRADE_JOBS))
 
-# bubblewrap, installed like the other system tools (as root with apt-get), else a message
+# bubblewrap (make grade's sandbox; make test grades hostile notebooks in it), installed like
+# the other system tools (as root with apt-get), else a message saying how
 sandbox-tool:
 	@missing=""; command -v bwrap >/dev/null 2>&1 || missing=" bwrap"; \
 	if [ -n "$$missing" ]; then $(call apt_install,bubblewrap,grade); \
 		missing=""; command -v bwrap >/dev/null 2>&1 || missing=" bwrap"; fi; \
 	if [ -n "$$missing" ]; then \
-		echo "make grade: missing bubblewrap (bwrap), the sandbox each notebook runs in."; \
+		echo "make grade and make test: missing bubblewrap (bwrap), the sandbox each graded"; \
+		echo "notebook runs in."; \
 		echo "Install it, then run make grade again:"; \
 		echo "  Debian/Ubuntu: sudo apt-get install bubblewrap"; \
 		echo "  Fedora:        sudo dnf install bubblewrap"; \

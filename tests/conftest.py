@@ -86,6 +86,7 @@ FIRST = [
     "book/chapters/05_tangent_bug.ipynb",
     "tests/test_panels_explain.py",
     "tests/test_grading.py",  # mostly waiting: a graded cell's time limit
+    "tests/test_grading_attacks.py",  # a class of kernels, started one after another
     "tests/test_bug_convex.py",
     "tests/test_bug.py",
     "book/chapters/02_inverse_kinematics.ipynb",

@@ -179,9 +179,16 @@ def find_exercises(cells, specs):
 
 _CAPTURE = """\
 def _hand_in(label, names, captures):
-    import json, sys
+    import builtins, json
     import numpy as np
     from IPython.display import publish_display_data
+
+    # the builtins themselves, whatever names the notebook has taken over
+    isinstance, bool, str, int, float = (
+        builtins.isinstance, builtins.bool, builtins.str, builtins.int, builtins.float)
+    list, tuple, dict, type, all = (
+        builtins.list, builtins.tuple, builtins.dict, builtins.type, builtins.all)
+    eval, Exception, ValueError = builtins.eval, builtins.Exception, builtins.ValueError
 
     def plain(value, depth=0):
         if depth > {depth}:
@@ -204,7 +211,8 @@ def _hand_in(label, names, captures):
         kind = type(value)
         return {{"__unsupported__": f"{{kind.__module__}}.{{kind.__qualname__}}"}}
 
-    scope = dict(globals(), np=np)
+    scope = dict(globals(), np=np, float=float, bool=bool, str=str, int=int, dict=dict,
+                 list=list, tuple=tuple)
     answers = {{}}
     for name in names:
         try:
