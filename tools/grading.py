@@ -39,7 +39,7 @@ import sys
 import tempfile
 import time
 import types
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
@@ -423,6 +423,14 @@ def _client_classes():
                 ),
             ]
 
+        def client(self, **kwargs):
+            import zmq
+
+            kc = super().client(**kwargs)
+            # a kernel's message larger than an answer may be is dropped, not read in
+            kc.context.setsockopt(zmq.MAXMSGSIZE, MAX_ANSWER + (1 << 20))
+            return kc
+
         def write_connection_file(self, **kwargs):
             super().write_connection_file(**kwargs)
             if self.place["sandboxed"]:
@@ -787,6 +795,47 @@ def _timed_grade(path, specs, cell_timeout, timeout, sandboxed, limits):
     return result, time.monotonic() - start
 
 
+def _child(pipe, path, arguments):
+    pipe.send(_timed_grade(path, *arguments))
+    pipe.close()
+
+
+#: seconds a notebook's grader may take beyond the notebook's own limit (the kernel's start,
+#: the tests)
+GRACE = 300.0
+
+
+def grade_isolated(path, arguments):
+    """:func:`grade_notebook` in a fresh process of the grader's own, for this one notebook
+    (forked from a single-threaded server): a crash of it (a flood of data that exhausts its
+    memory, a test that never ends) costs this notebook only. Returns ((rows, notes),
+    seconds)."""
+    import multiprocessing
+
+    start = time.monotonic()
+    # forked from a server that has imported the grader once (a spawn imports it afresh)
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(["tools.grading"])
+    receive, send = context.Pipe(duplex=False)
+    process = context.Process(target=_child, args=(send, str(path), arguments), daemon=True)
+    process.start()
+    send.close()
+    limit = arguments[2] + GRACE
+    why = None
+    try:
+        if receive.poll(limit):
+            return receive.recv()  # from the grader's own process, not from the kernel
+        why = f"its grading took longer than {limit:g} s and was stopped"
+    except (EOFError, OSError):
+        pass
+    finally:
+        process.kill()
+        process.join()
+        receive.close()
+    why = why or f"its grading process died (exit code {process.exitcode})"
+    return ([], [f"not graded: {why}"]), time.monotonic() - start
+
+
 def default_jobs():
     """GRADE_JOBS, else the machine's cores."""
     return os.cpu_count() or 1
@@ -835,19 +884,13 @@ def grade_folder(
             f" ({seconds:.0f} s)"
         )
 
+    # as root every sandbox's kernel runs as nobody, whose processes count together
+    limits = {"processes": 128 * jobs, **(limits or {})}
     arguments = (specs, cell_timeout, timeout, sandboxed, limits)
-    if jobs == 1:
-        for name, path in todo:
-            done(name, *_timed_grade(path, *arguments))
-    else:
-        with ProcessPoolExecutor(jobs) as pool:
-            runs = {pool.submit(_timed_grade, path, *arguments): name for name, path in todo}
-            for run in as_completed(runs):
-                try:
-                    result, seconds = run.result()
-                except Exception as error:  # a worker that died: this notebook only
-                    result, seconds = ([], [f"the grader's worker failed: {error}"]), 0.0
-                done(runs[run], result, seconds)
+    with ThreadPoolExecutor(jobs) as pool:
+        runs = {pool.submit(grade_isolated, path, arguments): name for name, path in todo}
+        for run in as_completed(runs):
+            done(runs[run], *run.result())
     return graded
 
 

@@ -29,7 +29,7 @@ HOME = "/home/student"
 NOBODY = 65534
 #: the kernel's resource limits: address space [bytes], processes and threads, CPU [s], the
 #: size of one written file [bytes]
-LIMITS = {"memory": 8 << 30, "processes": 512, "cpu": 3600, "file_size": 1 << 30}
+LIMITS = {"memory": 8 << 30, "processes": 128, "cpu": 3600, "file_size": 1 << 30}
 
 # Run inside the sandbox before the kernel: the limits (hard, so the kernel cannot raise them
 # again), root given up where the grader runs as root, then the kernel itself.
@@ -126,6 +126,10 @@ def environment(home):
         "PYTHONNOUSERSITE": "1",
         "PYDEVD_DISABLE_FILE_VALIDATION": "1",
         "LANG": "C.UTF-8",
+        # one thread of numerical work per kernel: the grader runs a kernel per core
+        "OPENBLAS_NUM_THREADS": "1",
+        "OMP_NUM_THREADS": "1",
+        "MKL_NUM_THREADS": "1",
     }
 
 
