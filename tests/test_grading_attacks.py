@@ -553,3 +553,19 @@ def test_unsandboxed_an_honest_notebook_still_gets_full_marks(tmp_path):
     result = grading.grade_folder(tmp_path, sandboxed=False, jobs=1, log=lambda line: None)
     _, table = grades(tmp_path)
     assert full_marks(table, "honest.ipynb"), result["honest.ipynb"]["notes"]
+
+
+def test_an_exercise_answered_in_two_notebooks_counts_once_in_the_total():
+    graded = {
+        "ann/ch1.ipynb": {"student": "ann", "rows": [("ex-a", 1.0, 1), ("ex-b", 0.5, 2)]},
+        "ann/ch5.ipynb": {"student": "ann", "rows": [("ex-b", 2.0, 2), ("ex-a", 0.0, 1)]},
+        "bob.ipynb": {"student": "bob", "rows": [("ex-a", 1.0, 1)]},
+    }
+    assert grading.totals(graded) == {"ann": (3.0, 3), "bob": (1.0, 1)}
+
+
+@given(st.lists(st.text(min_size=1, max_size=8), min_size=2, max_size=6, unique=True))
+def test_two_students_never_share_a_feedback_file(students):
+    names = [grading._safe_name(student) for student in students]
+    assert len(set(names)) == len(names)
+    assert all("/" not in name and not name.startswith(".") for name in names)

@@ -540,7 +540,9 @@ def _last_words(log):
     """The last line the kernel wrote on stderr, as the end of a note."""
     log.flush()
     try:
-        lines = Path(log.name).read_text(encoding="utf-8", errors="replace").split("\n")
+        with open(log.name, "rb") as said:
+            said.seek(max(0, said.seek(0, os.SEEK_END) - 4096))
+            lines = said.read().decode("utf-8", "replace").split("\n")
     except OSError:
         return ""
     lines = [line.strip() for line in lines if line.strip()]
@@ -697,20 +699,29 @@ def _csv(rows):
 
 
 def totals(graded):
-    """{student: (points, max_points)} over the student's notebooks."""
-    out = {}
+    """{student: (points, max_points)}: each exercise counted once per student, at the best
+    of the student's notebooks (an exercise answered again in another notebook, or twice,
+    adds nothing)."""
+    best = {}
     for entry in graded.values():
-        points, most = out.get(entry["student"], (0.0, 0))
-        out[entry["student"]] = (
-            round(points + sum(p for _, p, _ in entry["rows"]), 2),
-            most + sum(m for _, _, m in entry["rows"]),
-        )
-    return out
+        mine = best.setdefault(entry["student"], {})
+        for label, points, most in entry["rows"]:
+            mine[label] = (max(points, mine.get(label, (0.0, most))[0]), most)
+    return {
+        student: (round(sum(p for p, _ in rows.values()), 2), sum(m for _, m in rows.values()))
+        for student, rows in best.items()
+    }
 
 
 def _safe_name(student):
-    name = re.sub(r"[^\w.-]+", "_", student).strip("._") or "student"
-    return name[:120]
+    """A file name for ``student``'s feedback: the name itself where it is plain, else a
+    plain form with a short digest of the name (two students never share a file)."""
+    import hashlib
+
+    name = re.sub(r"[^\w.-]+", "_", student).strip("._")[:100] or "student"
+    if name != student:
+        name += "-" + hashlib.sha256(student.encode("utf-8", "replace")).hexdigest()[:8]
+    return name
 
 
 def write_reports(folder, graded):
