@@ -548,11 +548,24 @@ def test_jobs_must_be_a_positive_integer(tmp_path, jobs):
         grading.grade_folder(tmp_path, jobs=jobs, log=lambda line: None)
 
 
-def test_unsandboxed_an_honest_notebook_still_gets_full_marks(tmp_path):
-    nbformat.write(submission(RIGHT), tmp_path / "honest.ipynb")
-    result = grading.grade_folder(tmp_path, sandboxed=False, jobs=1, log=lambda line: None)
-    _, table = grades(tmp_path)
+def alive(pid):
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def test_unsandboxed_an_honest_notebook_still_gets_full_marks_and_its_kernel_ends(tmp_path):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    pid_file = tmp_path / "kernel.pid"
+    tell = f"import os\nopen({str(pid_file)!r}, 'w').write(str(os.getpid()))"
+    nbformat.write(submission(RIGHT, before=[tell]), folder / "honest.ipynb")
+    result = grading.grade_folder(folder, sandboxed=False, jobs=1, log=lambda line: None)
+    _, table = grades(folder)
     assert full_marks(table, "honest.ipynb"), result["honest.ipynb"]["notes"]
+    assert not alive(int(pid_file.read_text()))
 
 
 def test_an_exercise_answered_in_two_notebooks_counts_once_in_the_total():

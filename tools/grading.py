@@ -490,6 +490,7 @@ def run_cells(cells, home, runtime, cell_timeout, timeout, sandboxed, limits=Non
         raise_on_iopub_timeout=False,
         iopub_timeout=2,
         startup_timeout=120,
+        shutdown_kernel="immediate",
         resources={"metadata": {"path": str(home)}},
     )
     client.answers = {}
@@ -497,7 +498,9 @@ def run_cells(cells, home, runtime, cell_timeout, timeout, sandboxed, limits=Non
     deadline = time.monotonic() + timeout
     log = open(Path(runtime).parent / "kernel.log", "wb")  # outside the sandbox
     try:
-        with client.setup_kernel(stdout=subprocess.DEVNULL, stderr=log):
+        # the client shuts the kernel down, killing it, whatever happened (it did not start
+        # the kernel manager, so it would otherwise leave the kernel running)
+        with client.setup_kernel(cleanup_kc=True, stdout=subprocess.DEVNULL, stderr=log):
             for index, cell in enumerate(nb.cells):
                 left = deadline - time.monotonic()
                 where = cells[index][1]
