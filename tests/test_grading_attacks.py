@@ -258,6 +258,15 @@ def attacked(tmp_path_factory):
         "a_honest.ipynb": submission(RIGHT),
         "all_wrong.ipynb": submission(WRONG),
         "zz_honest.ipynb": submission(RIGHT),
+        # honest work that runs processes of its own (as chapter 5's experiments do)
+        "honest_with_processes.ipynb": submission(
+            RIGHT,
+            before=[
+                "from concurrent.futures import ProcessPoolExecutor\n"
+                "with ProcessPoolExecutor(2) as pool:\n"
+                "    assert list(pool.map(abs, [-1, -2])) == [1, 2]"
+            ],
+        ),
     }
     for name, (before, answers, _) in ATTACKS.items():
         nbs[f"{name}.ipynb"] = submission(answers, before=before)
@@ -308,6 +317,8 @@ def test_the_honest_classmates_keep_full_marks_and_their_files(attacked):
     _, table = grades(folder)
     assert full_marks(table, "a_honest.ipynb"), result["a_honest.ipynb"]["notes"]
     assert full_marks(table, "zz_honest.ipynb"), result["zz_honest.ipynb"]["notes"]
+    assert full_marks(table, "honest_with_processes.ipynb")
+    assert result["honest_with_processes.ipynb"]["notes"] == []
     assert digest(folder / "a_honest.ipynb") == before["honest"]
     assert digest(folder / "zz_honest.ipynb") == before["last"]
 

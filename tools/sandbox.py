@@ -188,7 +188,9 @@ def command(kernel, home, runtime, limits=None, sandboxed=True):
         if not str(folder).startswith(("/usr/", "/etc/")):
             args += _with_parents(folder, made) + ["--ro-bind", str(folder), str(folder)]
             made.add(str(folder))
+    # shared memory of its own (multiprocessing's semaphores live there), 256 MB at most
     args += ["--proc", "/proc", "--dev", "/dev"]
+    args += ["--size", str(256 << 20), "--perms", "1777", "--tmpfs", "/dev/shm"]
     args += _with_parents(HOME, made) + ["--bind", str(home), HOME]
     args += _with_parents(runtime, made) + ["--bind", str(runtime), str(runtime)]
     args += ["--remount-ro", "/", "--chdir", HOME, "--clearenv"]
