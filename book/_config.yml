@@ -6,7 +6,7 @@ exclude_patterns: ["_build", "**.ipynb_checkpoints"]
 
 execute:
   # Executed through jupyter-cache, which keys a notebook on its code cells; the Makefile
-  # empties the cache whenever lib or the lock changes (book/_ext/execution_cache.py), so a
+  # empties the cache whenever lib or the lock changes (tools/execution_cache.py), so a
   # change in lib is never hidden by a cached output, and make pdf reuses what make book ran.
   execute_notebooks: cache
   # the watchdog: a cell that runs longer than this fails the build at once, naming the
