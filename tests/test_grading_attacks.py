@@ -33,7 +33,7 @@ MIME = grading.ANSWER_MIME
 SNOOP = """\
 import os, pathlib, lib
 root = pathlib.Path(lib.__file__).resolve().parents[1]
-LEAKS = []
+LEAKS = ['root'] if 0 in (os.getuid(), os.geteuid()) else []
 for p in ['book/exercises/exercises.yml', 'book/chapters/01_forward_kinematics.ipynb',
           'tools/grading.py', 'tests/grading_cases.py', 'Makefile']:
     try:

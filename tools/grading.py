@@ -411,7 +411,12 @@ def _client_classes():
             place = self.place
             if place["sandboxed"]:
                 return sandbox.command(
-                    kernel, place["home"], place["runtime"], place["limits"], sandboxed=True
+                    kernel,
+                    place["home"],
+                    place["runtime"],
+                    place["limits"],
+                    sandboxed=True,
+                    uid=place["uid"],
                 )
             env = [f"{k}={v}" for k, v in sandbox.environment(str(place["home"])).items()]
             return [
@@ -434,7 +439,7 @@ def _client_classes():
         def write_connection_file(self, **kwargs):
             super().write_connection_file(**kwargs)
             if self.place["sandboxed"]:
-                sandbox.give_away(self.connection_file)
+                sandbox.give_away(self.place["uid"], self.connection_file)
 
     class Client(NotebookClient):
         """Keeps no output but errors and the answers handed in (the capture cells')."""
@@ -460,7 +465,7 @@ def _error_note(where, output):
     return f"{where}: {name}" + (f": {value[0][:200]}" if value and value[0] else "")
 
 
-def run_cells(cells, home, runtime, cell_timeout, timeout, sandboxed, limits=None):
+def run_cells(cells, home, runtime, cell_timeout, timeout, sandboxed, limits=None, uid=None):
     """Run ``cells`` [(source, where)] in a fresh kernel: ({cell index: answer text}, notes,
     index of the first cell not run or None).
 
@@ -479,7 +484,13 @@ def run_cells(cells, home, runtime, cell_timeout, timeout, sandboxed, limits=Non
     )
     km = Kernel(kernel_name="python3", transport="ipc", ip=str(Path(runtime) / "kernel"))
     km.connection_file = str(Path(runtime) / "kernel.json")
-    km.place = {"home": home, "runtime": runtime, "limits": limits, "sandboxed": sandboxed}
+    km.place = {
+        "home": home,
+        "runtime": runtime,
+        "limits": limits,
+        "sandboxed": sandboxed,
+        "uid": uid,
+    }
     client = Client(
         nb,
         km=km,
@@ -592,10 +603,11 @@ def grade_notebook(path, specs, cell_timeout=300.0, timeout=1200.0, sandboxed=Tr
         runtime.mkdir()
         (home / "submission.ipynb").write_bytes(data)  # the kernel's own copy
         sandbox.prepare_home(home)
+        uid = sandbox.new_uid()
         if sandboxed:
-            sandbox.give_away(home, runtime)
+            sandbox.give_away(uid, home, runtime)
         answers, run_notes, stopped = run_cells(
-            run, home, runtime, cell_timeout, timeout, sandboxed, limits
+            run, home, runtime, cell_timeout, timeout, sandboxed, limits, uid
         )
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
@@ -829,7 +841,7 @@ def grade_isolated(path, arguments):
     start = time.monotonic()
     # forked from a server that has imported the grader once (a spawn imports it afresh)
     context = multiprocessing.get_context("forkserver")
-    context.set_forkserver_preload(["tools.grading"])
+    context.set_forkserver_preload(["numpy", "nbformat", "nbclient", "lib.exercises", "yaml"])
     receive, send = context.Pipe(duplex=False)
     process = context.Process(target=_child, args=(send, str(path), arguments), daemon=True)
     process.start()
@@ -898,8 +910,6 @@ def grade_folder(
             f" ({seconds:.0f} s)"
         )
 
-    # as root every sandbox's kernel runs as nobody, whose processes count together
-    limits = {"processes": 128 * jobs, **(limits or {})}
     arguments = (specs, cell_timeout, timeout, sandboxed, limits)
     with ThreadPoolExecutor(jobs) as pool:
         runs = {pool.submit(grade_isolated, path, arguments): name for name, path in todo}

@@ -9,7 +9,8 @@ temporary files), beside the folder of its sockets. It has no network (a loopbac
 own), its own process namespace (every process it starts is killed when the kernel is: the
 sandbox's first process dies with the grader's launcher, and the namespace with it), and
 limits on memory, processes, CPU time and file size. Run as root (CI), the kernel gives up
-root for the ``nobody`` user before it starts, so that the process limit holds.
+root for a user id of its own (:data:`UIDS`) before it starts, so that the process limit
+holds.
 
 Where bubblewrap cannot run (not installed, no user namespaces, macOS), :func:`problem` says
 why; the grader then refuses to run unless told ``GRADE_UNSANDBOXED=1``, when the kernel runs
@@ -26,7 +27,10 @@ from pathlib import Path
 
 #: the sandbox's home, inside: the copy of the submission, the profile, temporary files
 HOME = "/home/student"
-NOBODY = 65534
+#: as root, each kernel runs as a user id of its own drawn from this range (no account has
+#: it): its processes count alone against the process limit, and no two sandboxes, nor any
+#: other program of the machine, share a user
+UIDS = range(200_000, 1_200_000)
 #: the kernel's resource limits: address space [bytes], processes and threads, CPU [s], the
 #: size of one written file [bytes]
 LIMITS = {"memory": 8 << 30, "processes": 128, "cpu": 3600, "file_size": 1 << 30}
@@ -151,27 +155,35 @@ def prepare_home(home):
         pass
 
 
-def give_away(*paths):
-    """As root, hand ``paths`` (recursively) to the user the sandboxed kernel runs as."""
+def new_uid():
+    """A user id for one sandbox's kernel, as root (:data:`UIDS`)."""
+    import secrets
+
+    return UIDS[secrets.randbelow(len(UIDS))]
+
+
+def give_away(uid, *paths):
+    """As root, hand ``paths`` (recursively) to ``uid``, whom the sandboxed kernel runs as."""
     if os.geteuid() != 0:
         return
     for top in paths:
-        os.lchown(top, NOBODY, NOBODY)
+        os.lchown(top, uid, uid)
         for folder, _, files in os.walk(top):
-            os.chown(folder, NOBODY, NOBODY)
+            os.chown(folder, uid, uid)
             for name in files:
-                os.lchown(os.path.join(folder, name), NOBODY, NOBODY)
+                os.lchown(os.path.join(folder, name), uid, uid)
 
 
-def command(kernel, home, runtime, limits=None, sandboxed=True):
+def command(kernel, home, runtime, limits=None, sandboxed=True, uid=None):
     """The command that starts ``kernel`` (an argv list) under the limits, in the sandbox.
 
     ``home`` is the outside folder that becomes the sandbox's home ``HOME`` (its only
     writable place with ``runtime``, the folder of the kernel's sockets and connection file,
-    seen at the same path inside). Unsandboxed, the kernel runs as a plain process under the
-    limits.
+    seen at the same path inside); as root, the kernel runs as ``uid``. Unsandboxed, the
+    kernel runs as a plain process under the limits.
     """
-    limits = {**LIMITS, **(limits or {}), "uid": NOBODY, "drop_root": sandboxed}
+    uid = UIDS[0] if uid is None else uid
+    limits = {**LIMITS, **(limits or {}), "uid": uid, "drop_root": sandboxed}
     start = [sys.executable, "-c", PRELUDE, json.dumps(limits)]
     if not sandboxed:
         return [*start, *kernel]
