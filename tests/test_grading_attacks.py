@@ -593,3 +593,13 @@ def test_two_students_never_share_a_feedback_file(students):
     names = [grading._safe_name(student) for student in students]
     assert len(set(names)) == len(names)
     assert all("/" not in name and not name.startswith(".") for name in names)
+
+
+def test_a_cell_is_a_check_cell_by_its_code_only_when_it_does_nothing_else():
+    from grading_cases import SPECS as specs
+
+    check = grading.student_edition.check_source("ex-fk-by-hand", specs["ex-fk-by-hand"])
+    plain = {"kind": "code", "metadata": {}, "number": 1}
+    assert grading._role({**plain, "source": check}) == ("ex-fk-by-hand", "check")
+    answer_and_check = "by_hand = [0.0, 0.1, 0.3]\n" + check
+    assert grading._role({**plain, "source": answer_and_check}) is None

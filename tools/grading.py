@@ -116,12 +116,34 @@ def _role(cell):
     if isinstance(mark, dict) and mark.get("role") in ("answer", "check"):
         return str(mark.get("label")), mark["role"]
     found = CHECK_CODE.search(cell["source"])
-    if found:
+    if found and _only_a_check(cell["source"]):
         return found.group(1), "check"
     found = ANSWER_CODE.match(cell["source"])
     if found:
         return found.group(1), "answer"
     return None
+
+
+def _only_a_check(source):
+    """Whether ``source`` does nothing but import and call the check (a cell that also
+    computes is an answer, and runs)."""
+    import ast
+
+    try:
+        body = ast.parse(source).body
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
+        return False
+    for statement in body:
+        if isinstance(statement, (ast.Import, ast.ImportFrom)):
+            continue
+        call = statement.value if isinstance(statement, ast.Expr) else None
+        if not (
+            isinstance(call, ast.Call)
+            and isinstance(call.func, ast.Attribute)
+            and call.func.attr == "check"
+        ):
+            return False
+    return True
 
 
 def _as_notebook(cells):
