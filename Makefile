@@ -71,7 +71,7 @@ lock: $(STAMP)
 # pytest-xdist runs the tests on every core; --dist loadfile keeps each notebook's cells on
 # one worker, in order, in one kernel (--dist loadgroup would spread the rest test by test, but
 # xdist 3.8 marks its groups through a node attribute that pytest 9.2 no longer reads)
-test: sandbox-tool $(STAMP)
+test: sandbox-optional $(STAMP)
 	$(BIN)/ruff check lib tests book tools
 	$(BIN)/nbstripout --keep-count --verify $(NOTEBOOKS)
 	$(BIN)/python -m pytest -n auto --dist loadfile --durations=10 -m "not chapters"
@@ -221,12 +221,21 @@ GRADE_TIMEOUT ?= 1200
 GRADE_JOBS ?=
 GRADE_UNSANDBOXED ?=
 export GRADE_UNSANDBOXED
-.PHONY: grade test-chapters sandbox-tool
+.PHONY: grade test-chapters sandbox-tool sandbox-optional
 grade: $(if $(GRADE_UNSANDBOXED),,sandbox-tool) $(STAMP)
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS=folder"; exit 1; }
 	$(BIN)/python -m tools.grading "$(SUBMISSIONS)" \
 		--cell-timeout $(GRADE_CELL_TIMEOUT) --timeout $(GRADE_TIMEOUT) \
 		$(if $(GRADE_JOBS),--jobs $(GRADE_JOBS))
+
+# make test grades hostile notebooks in the sandbox: bubblewrap is installed where that can be
+# done without asking; elsewhere (macOS, no root) those tests are skipped with the reason, and
+# CI (CI=true), where it must be there, fails them instead
+sandbox-optional:
+	@command -v bwrap >/dev/null 2>&1 || { missing=" bwrap"; $(call apt_install,bubblewrap,test); }; \
+	command -v bwrap >/dev/null 2>&1 || echo "make test: no bubblewrap (bwrap): the grader's \
+	sandbox tests will be skipped; install it (Debian/Ubuntu: sudo apt-get install bubblewrap, \
+	Fedora: sudo dnf install bubblewrap) to run them"
 
 # bubblewrap (make grade's sandbox; make test grades hostile notebooks in it), installed like
 # the other system tools (as root with apt-get), else a message saying how

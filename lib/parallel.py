@@ -924,7 +924,7 @@ class Planar3RRR:
         :meth:`fk_batch` refuses these angles. The elbows are then M_i = Q - r u_i(alpha), so
         Q lies at distance S_i from c_i(alpha) = PB_i + r u_i(alpha) for every leg: Q is where
         the circles (c_A, S_A) and (c_B, S_B) meet, and alpha a root of
-        f(alpha) = |Q(alpha) - c_C(alpha)| - S_C. The roots are bracketed on ``samples``
+        ``f(alpha) = |Q(alpha) - c_C(alpha)| - S_C``. The roots are bracketed on ``samples``
         orientations over a full turn (each of the two intersections Q) and refined with
         Brent's method to 1e-14 rad. Equivalently, the elbows form a translate of the
         platform's joint triangle, M_i = Q - r u_i(alpha). A root where f only touches zero

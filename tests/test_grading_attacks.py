@@ -25,6 +25,11 @@ from hypothesis import strategies as st
 
 from tools import grading, sandbox
 
+# the attacks run in make grade's sandbox: where none can run (macOS, no bubblewrap) they are
+# skipped with the reason, except in CI, which installs bubblewrap and must run them
+if sandbox.problem() and not os.environ.get("CI"):
+    pytest.skip(f"no sandbox here: {sandbox.problem()}", allow_module_level=True)
+
 MARKER = f"left-behind-{uuid.uuid4().hex}"
 RIGHT_ALL = "\n".join(RIGHT.values())
 MIME = grading.ANSWER_MIME
