@@ -73,6 +73,7 @@ import browser_input
 import browser_panels
 import fetch_axe
 import numpy as np
+from browser_input import SCRIPTS, call, fill, wait_for
 from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from playwright.sync_api import sync_playwright
@@ -124,63 +125,21 @@ WIDGET_MANAGER = ("require.js", "embed-amd.js", "@jupyter-widgets/", "jsdeps/")
 # no longer than it takes), wide enough for a machine whose cores another job keeps busy.
 SETTLE_MS = 120_000
 
-TYPESET = """async () => {
-  const nodes = [...document.querySelectorAll('.math')];
-  if (!nodes.length) return {mathjax: true, math: 0, untypeset: 0, raw: []};
-  if (!window.MathJax || !MathJax.startup) return {mathjax: false};
-  await MathJax.startup.promise;
-  const bare = nodes.filter(n => !n.querySelector('mjx-container')).length;
-  const text = document.querySelector('article').innerText;
-  const raw = ['\\\\(', '\\\\[', '$$'].filter(s => text.includes(s));
-  return {mathjax: true, math: nodes.length, untypeset: bare, raw: raw};
-}"""
-
-IMAGES = """() => [...document.images].filter(i => i.complete && i.naturalWidth === 0)
-                                  .map(i => (i.getAttribute('src') || '').slice(0, 60))"""
-
-ANIMATIONS = """() => [...document.querySelectorAll('div.animation')].map(a => {
-  const img = a.querySelector('img');
-  const next = a.querySelector('button[data-act="next"]');
-  const buttons = [...a.querySelectorAll('.anim-buttons button')];
-  const ranges = [...a.querySelectorAll('input[type="range"]')];
-  const label = r => (a.querySelector('label[for="' + r.id + '"]') || {}).textContent || '';
-  const unnamed = buttons.filter(b => !(b.getAttribute('aria-label') || '').trim()
-                                      || b.getAttribute('aria-label') !== b.title).length;
-  const unlabelled = ranges.filter(r => !r.id || !label(r).trim()).length;
-  const frames = JSON.parse(a.querySelector('script.anim-frames').textContent).frames.length;
-  if (!img || !next) return {ok: false, buttons: buttons.length, changed: false};
-  const before = img.src;
-  next.click();
-  const after = img.src;
-  return {ok: buttons.length === 5 && ranges.length === 2 && !unnamed && !unlabelled
-              && Number(ranges[0].max) === frames - 1,
-          buttons: buttons.length, ranges: ranges.length, unnamed: unnamed,
-          unlabelled: unlabelled, frames: frames,
-          changed: before !== after && after.length > 100};
-})"""
-
-# the player by keyboard: an arrow key on the frame slider steps the frame, Enter on the play
-# button plays and pauses
-ANIMATION_KEYS = """a => {
-  const img = a.querySelector('img'), play = a.querySelector('button[data-act="play"]');
-  return {src: img.src, play: play.getAttribute('aria-label')};
-}"""
-
 
 def check_animations(page):
     """Step every animation by button and by keyboard; its controls must be named."""
-    found = page.evaluate(ANIMATIONS)
+    found = call(page, "animations")
     for n, a in enumerate(found):
         root = page.locator("div.animation").nth(n)
-        before = root.evaluate(ANIMATION_KEYS)
+        before = call(root, "animationKeys")
         root.locator("input.anim-frame").focus()
         page.keyboard.press("ArrowRight")
-        stepped = root.evaluate(ANIMATION_KEYS)
+        stepped = call(root, "animationKeys")
         root.locator('button[data-act="play"]').focus()
         page.keyboard.press("Enter")
-        playing = root.evaluate(ANIMATION_KEYS)
+        playing = call(root, "animationKeys")
         page.keyboard.press("Enter")
-        paused = root.evaluate(ANIMATION_KEYS)
+        paused = call(root, "animationKeys")
         a["keyboard"] = (
             stepped["src"] != before["src"]
             and playing["play"] == "Pause"
@@ -189,49 +148,6 @@ def check_animations(page):
     return found
 
 
-WIDGETS = """() => {
-  const kind = 'script[type="application/vnd.jupyter.widget-view+json"]';
-  const views = document.querySelectorAll(kind);
-  let rendered = 0, figures = 0;
-  for (const v of views) {
-    const box = v.parentElement;
-    if (box.querySelector('.jupyter-widgets, .widget-box, .widget-hbox')) rendered += 1;
-    figures += [...box.querySelectorAll('img')].filter(i => i.naturalWidth > 0).length;
-  }
-  return {views: views.length, rendered: rendered, figures: figures};
-}"""
-
-
-# waits until cond() holds, a frame at a time, at most ms: true if it came to hold
-UNTIL = """const until = (cond, ms) => new Promise(done => {
-  const end = performance.now() + ms;
-  const look = () => cond() ? done(true) : performance.now() > end ? done(false)
-                                                                   : requestAnimationFrame(look);
-  look();
-});
-const decoded = images => Promise.race([until(() => false, 10000),
-  Promise.all(images.map(i => i.decode().catch(() => null)))]);"""
-SOLUTIONS = (
-    """async () => {"""
-    + UNTIL
-    + """
-  const shown = el => el && el.getClientRects().length > 0 && el.offsetHeight > 0;
-  const blocks = [...document.querySelectorAll('div.solution.dropdown')];
-  const out = [];
-  for (const b of blocks) {
-    const content = b.querySelector('section');
-    const closed = !shown(content);
-    const title = b.querySelector('.admonition-title');
-    (b.querySelector('button.toggle-button') || title).click();
-    await until(() => shown(content), 5000);
-    const images = [...b.querySelectorAll('img')];
-    await decoded(images);
-    out.push({closed: closed, opened: shown(content), images: images.length,
-              loaded: images.filter(i => i.naturalWidth > 0 && shown(i)).length});
-  }
-  return out;
-}"""
-)
 MIN_SOLUTIONS = 4
 
 
@@ -261,16 +177,7 @@ AXE_OPTIONS = {
     "frameWaitTime": 10_000,
     "checks": {"frame-tested": {"options": {"isViolation": True}}},
 }
-# preload: false keeps axe from fetching the page's stylesheets by XMLHttpRequest, which a
-# file:// page refuses (a console error and failed requests that would fail every page); the
-# one rule that needs them (css-orientation-lock) is then left incomplete.
-AXE_RUN = """async options => {
-  const r = await axe.run(document, {...options, preload: false, resultTypes: ['violations']});
-  return r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
-    targets: v.nodes.map(n => n.target.join(' '))}));
-}"""
-
-
+# (bookCheck.axeRun runs it with preload: false, see tests/browser/page.js)
 # A file:// page's origin is "null", to which axe sends no message: each copy is told to
 # talk to its frames and its parent whatever their origin (the pages are the book's own
 # files, offline).
@@ -293,7 +200,7 @@ def run_axe(page, axe):
                 raise PlaywrightError("axe did not load")
         except PlaywrightError as e:
             unreached.append(f"{frame.url[:60]} ({str(e).splitlines()[0][:60]})")
-    violations = page.evaluate(AXE_RUN, AXE_OPTIONS)
+    violations = call(page, "axeRun", AXE_OPTIONS)
     if unreached:  # axe itself names them frame-tested too, when it waited for them in vain
         violations.append(
             {
@@ -308,16 +215,9 @@ def run_axe(page, axe):
 
 # Every id on the page names one element. (axe 4.14 leaves this to HTML validators: its rule
 # duplicate-id is retired, and duplicate-id-aria only ever answers "incomplete".)
-DUPLICATE_IDS = """() => {
-  const seen = {};
-  for (const e of document.querySelectorAll('[id]')) seen[e.id] = (seen[e.id] || 0) + 1;
-  return Object.entries(seen).filter(([, n]) => n > 1);
-}"""
-
-
 def duplicate_ids(page, size):
     """A problem for each id that more than one element of the page carries."""
-    return [f"id {name!r} on {n} elements at {size}" for name, n in page.evaluate(DUPLICATE_IDS)]
+    return [f"id {name!r} on {n} elements at {size}" for name, n in call(page, "duplicateIds")]
 
 
 def axe_problems(violations, size):
@@ -350,123 +250,10 @@ BLOCKS = (
 )
 EQUATIONS = "mjx-container[display=true], div.math"
 TABLE_BOX = ".pst-scrollable-table-container"
-OVERFLOW = """([blocks, equations, tableBox, phone]) => {
-  const article = document.querySelector('article') || document.body;
-  const right = article.getBoundingClientRect().right;
-  const width = document.documentElement.clientWidth;
-  const out = [], outside = [];
-  let scrolling = 0, tables = 0;
-  const hidden = (el, cs) => cs.display === 'none' || cs.visibility === 'hidden'
-    || cs.clip !== 'auto' || cs.clipPath !== 'none' || Number(cs.opacity) === 0;
-  const replaced = el => /^(IMG|SVG|CANVAS|VIDEO|IFRAME|INPUT|SELECT|TEXTAREA|BUTTON|svg)$/
-    .test(el.tagName);
-  // what el draws, as one rectangle: text, leaves, and the box of each clipping or replaced
-  // element inside it (what that one hides is its own check)
-  const ink = el => {
-    let l = Infinity, r = -Infinity, t = Infinity, b = -Infinity;
-    const add = rects => { for (const q of rects) if (q.width > 0 || q.height > 0) {
-      l = Math.min(l, q.left); r = Math.max(r, q.right);
-      t = Math.min(t, q.top); b = Math.max(b, q.bottom); } };
-    const visit = node => {
-      for (const c of node.childNodes) {
-        if (c.nodeType === 3) {
-          if (!c.textContent.trim()) continue;
-          const range = document.createRange();
-          range.selectNodeContents(c);
-          add(range.getClientRects());
-        } else if (c.nodeType === 1) {
-          const cs = getComputedStyle(c);
-          if (hidden(c, cs)) continue;
-          if (replaced(c) || cs.overflowX !== 'visible' || cs.overflowY !== 'visible'
-              || !c.firstElementChild && !c.textContent.trim()) add(c.getClientRects());
-          else visit(c);
-        }
-      }
-    };
-    // a drawing's frame is its own choice (a floor grid may run off it); its labels must show
-    if (el.tagName === 'svg') {
-      for (const text of el.querySelectorAll('text')) add(text.getClientRects());
-    } else visit(el);
-    return {l, r, t, b};
-  };
-  const name = el => {
-    const cls = (el.className && el.className.baseVal === undefined) ? el.className : '';
-    const where = el.closest('section[id]');
-    return {tag: el.tagName.toLowerCase(), cls: String(cls).split(' ')[0],
-            section: where ? where.id : '', text: el.textContent.trim().slice(0, 40)};
-  };
-  const shown = el => el.getClientRects().length && el.offsetWidth !== 0
-    && el.checkVisibility({visibilityProperty: true, opacityProperty: true});
-  // one box's faults: [how, by how many px] or null
-  const faults = (el, cs, inArticle) => {
-    const found = [];
-    const sx = el.scrollWidth - el.clientWidth, sy = el.scrollHeight - el.clientHeight;
-    const scrollX = /auto|scroll/.test(cs.overflowX), scrollY = /auto|scroll/.test(cs.overflowY);
-    if (scrollX && sx > 1) found.push(['scrolls sideways', sx]);
-    if (scrollY && sy > 1 && inArticle) found.push(['scrolls up and down', sy]);
-    const clipX = /hidden|clip/.test(cs.overflowX), clipY = /hidden|clip/.test(cs.overflowY);
-    if ((clipX || clipY && inArticle) && el.clientWidth > 1 && el.clientHeight > 1) {
-      const box = el.getBoundingClientRect();
-      const left = box.left + el.clientLeft, top = box.top + el.clientTop;
-      const i = ink(el);
-      const past = clipX ? Math.max(left - i.l, i.r - left - el.clientWidth) : 0;
-      const below = clipY && inArticle ? Math.max(top - i.t, i.b - top - el.clientHeight) : 0;
-      const by = Math.max(past, below);
-      if (i.l !== Infinity && by > 1) found.push(['clipped', by]);
-    }
-    return found;
-  };
-  function* ancestors(el) {
-    for (let a = el.parentElement; a && a !== article; a = a.parentElement) yield a;
-  }
-  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_ELEMENT);
-  for (let el = walker.nextNode(); el; el = walker.nextNode()) {
-    const inside = el.parentElement && el.parentElement.closest('mjx-container, svg');
-    if (inside) continue;
-    const cs = getComputedStyle(el);
-    if (cs.display === 'none' || !shown(el)) continue;
-    const inArticle = article.contains(el);
-    const r = el.getBoundingClientRect();
-    if (!inArticle) {
-      if (el.contains(article)) continue;  // the page's frame around the article
-      const found = faults(el, cs, false);
-      if (r.left < -1 || r.right > width + 1)
-        found.push(['past the window', Math.round(Math.max(-r.left, r.right - width))]);
-      for (const [how, by] of found) outside.push({...name(el), how, by: Math.round(by)});
-      continue;
-    }
-    const found = faults(el, cs, true);
-    const past = r.right - right;
-    // what reaches past the column inside a box that scrolls sideways is that box's to judge
-    const scrolled = () => [...ancestors(el)].some(a =>
-      /auto|scroll/.test(getComputedStyle(a).overflowX));
-    if (el.matches(blocks) && past > 1 && !scrolled()) found.push(['past the column', past]);
-    const kept = [];
-    for (const f of found) {
-      if (f[0] === 'scrolls sideways' && el.matches(equations) && phone) {
-        scrolling += 1;
-        continue;
-      }
-      // the theme's box around a wide table: it fits the column and scrolls on the phone
-      if (f[0] === 'scrolls sideways' && el.matches(tableBox) && r.right - right <= 1) {
-        tables += 1;  // a fault on the laptop's width: overflow_problems names it
-        continue;
-      }
-      kept.push(f);
-    }
-    for (const [how, by] of kept) out.push({...name(el), how, by: Math.round(by)});
-  }
-  const doc = document.scrollingElement;
-  // a phone zooms out to show a page wider than itself, and innerWidth then grows with the
-  // page: the layout viewport's width (documentElement.clientWidth) is the screen's
-  return {blocks: out, outside: outside, scrolling_equations: scrolling,
-          scrolling_tables: tables, scroll_width: doc.scrollWidth,
-          inner_width: Math.min(window.innerWidth, width)};
-}"""
 
 
 def overflowing(page, phone=False):
-    return page.evaluate(OVERFLOW, [BLOCKS, EQUATIONS, TABLE_BOX, phone])
+    return call(page, "overflow", [BLOCKS, EQUATIONS, TABLE_BOX, phone])
 
 
 def overflow_counts(found):
@@ -503,28 +290,13 @@ def overflow_problems(found, size, sideways=False):
     return problems
 
 
-# every worked solution still closed is opened (one already open is left so); the counts
-OPEN_SOLUTIONS = (
-    """async () => {"""
-    + UNTIL
-    + """
-  const shown = el => el && el.getClientRects().length > 0 && el.offsetHeight > 0;
-  const blocks = [...document.querySelectorAll('div.solution.dropdown')];
-  for (const b of blocks) if (!shown(b.querySelector('section')))
-    (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click();
-  await until(() => blocks.every(b => shown(b.querySelector('section'))), 5000);
-  await decoded(blocks.flatMap(b => [...b.querySelectorAll('img')]));
-  return {solutions: blocks.length,
-          open: blocks.filter(b => shown(b.querySelector('section'))).length};
-}"""
-)
 OPEN = "with the solutions open"
 
 
 def axe_with_solutions_open(page, axe, size):
     """Open every worked solution and run axe again: what a closed one holds is audited too.
     The violations (None on a page without solutions) and the problems."""
-    opened = page.evaluate(OPEN_SOLUTIONS)
+    opened = call(page, "openSolutions")
     if not opened["solutions"]:
         return None, []
     problems = []
@@ -548,7 +320,7 @@ def check_phone(browser, path, axe, shots, name):
         wait_loaded(page)
         unsettled = browser_input.settle(page)
         settle(page, errors)
-        height = page.evaluate(HEIGHT)
+        height = call(page, "height")
         labelled, label_problems = browser_input.labels(page, "390x844")
         violations = run_axe(page, axe)
         page.screenshot(path=shots / f"{name}_phone.png")
@@ -589,9 +361,6 @@ def check_phone(browser, path, axe, shots, name):
     }, problems
 
 
-HEIGHT = "() => document.documentElement.scrollHeight"  # the settled page's, in CSS px
-
-
 def check_touch(page):
     """Tap every control of every panel and player (tests/browser_input.py): each tap must
     change the picture. Taps, not clicks: the phone's context has touch and no mouse."""
@@ -608,31 +377,9 @@ def pages(build):
     )
 
 
-# Every frame of a page gets this before its own scripts: a peer connection (WebRTC) is
-# reported with its ICE servers, and so is every ICE candidate it gathers (with the policy in
-# ARGS there is none to gather).
-WEBRTC = """(() => {
-  for (const name of ['RTCPeerConnection', 'webkitRTCPeerConnection']) {
-    const Original = window[name];
-    if (typeof Original !== 'function') continue;
-    const Watched = function (config, ...rest) {
-      const servers = ((config && config.iceServers) || []).map(s => s.urls);
-      window.__bookWebRTC('peer connection to ' + JSON.stringify(servers).slice(0, 100));
-      const pc = new Original(config, ...rest);
-      (window.__bookPeers = window.__bookPeers || []).push(pc);
-      pc.addEventListener('icecandidate', e => {
-        if (e.candidate && e.candidate.candidate)
-          window.__bookWebRTC('candidate ' + e.candidate.candidate.slice(0, 80));
-      });
-      return pc;
-    };
-    Watched.prototype = Original.prototype;
-    Object.setPrototypeOf(Watched, Original);
-    window[name] = Watched;
-  }
-})();"""
-
-
+# Every frame of a page gets tests/browser/webrtc.js before its own scripts (a peer connection
+# is reported with its ICE servers, and so is every ICE candidate it gathers: with the policy
+# in ARGS there is none to gather), and the check's own functions (bookCheck, *.js).
 def offline_context(browser, **options):
     """A browser context cut off from the network (see the module's docstring); its
     problems() lists every attempt to reach out."""
@@ -641,7 +388,8 @@ def offline_context(browser, **options):
     context.set_default_navigation_timeout(SETTLE_MS)
     net = {"failed": [], "widget_requests": [], "sockets": [], "pages": [], "webrtc": []}
     context.expose_binding("__bookWebRTC", lambda source, what: net["webrtc"].append(what))
-    context.add_init_script(WEBRTC)
+    for script in ("webrtc.js", "input.js", "panels.js", "page.js"):
+        context.add_init_script(path=SCRIPTS / script)
 
     def only_files(route):
         url = route.request.url
@@ -686,19 +434,14 @@ def network_problems(net):
     return problems
 
 
-# A page has loaded when its fonts and its images (but those left to load when scrolled to)
-# have, and it is no page that moves on (index.html's refresh)
-LOADED = """() => document.readyState === 'complete' && document.fonts.status === 'loaded'
-  && [...document.images].every(i => i.complete || i.loading === 'lazy')
-  && !document.querySelector('meta[http-equiv="refresh" i]')"""
-
-
 def wait_loaded(page):
-    """Wait until the page has loaded (LOADED), at most SETTLE_MS: a hint, not a verdict (the
-    checks after it wait for what they read). Playwright's "network idle" is no such hint:
-    with every request answered it still waited out its 30 s on 6 of 8 loads of chapter 2."""
+    """Wait until the page has loaded (bookCheck.loaded: its fonts and images, but those left
+    to load when scrolled to, and it is no page that moves on, as index.html's refresh), at
+    most SETTLE_MS: a hint, not a verdict (the checks after it wait for what they read).
+    Playwright's "network idle" is no such hint: with every request answered it still waited
+    out its 30 s on 6 of 8 loads of chapter 2."""
     try:
-        page.wait_for_function(LOADED, timeout=SETTLE_MS)
+        page.wait_for_function("() => bookCheck.loaded()", timeout=SETTLE_MS)
     except PlaywrightTimeout:
         pass
     page.wait_for_load_state("load")
@@ -706,28 +449,15 @@ def wait_loaded(page):
 
 def settle(page, errors):
     """Wait for the widget views and the static panels to draw; the widget counts."""
-    widgets = page.evaluate(WIDGETS)
+    widgets = call(page, "widgets")
     if widgets["views"]:  # the widget manager renders after load; give it time
-        try:
-            page.wait_for_function(
-                """n => [...document.querySelectorAll(
-                     'script[type="application/vnd.jupyter.widget-view+json"]')]
-                     .filter(v => v.parentElement.querySelector('.jupyter-widgets')).length >= n""",
-                arg=widgets["views"],
-                timeout=SETTLE_MS,
-            )
-            page.evaluate(browser_input.SETTLE)  # their figures decoded
-        except PlaywrightTimeout:
+        if wait_for(page, "widgetsRendered", widgets["views"], SETTLE_MS):
+            call(page, "settle")  # their figures decoded
+        else:
             errors.append(f"widgets still not rendered after {SETTLE_MS / 1000:.0f} s")
-        widgets = page.evaluate(WIDGETS)
-    try:  # check_panels names a panel that never draws; here it is only waited for
-        page.wait_for_function(
-            "() => [...document.querySelectorAll('.book-panel')]"
-            ".every(r => r.dataset.ready === 'true')",
-            timeout=10_000,
-        )
-    except PlaywrightTimeout:
-        pass
+        widgets = call(page, "widgets")
+    # check_panels names a panel that never draws; here it is only waited for
+    wait_for(page, "panelsReady", None, 10_000)
     return widgets
 
 
@@ -742,23 +472,23 @@ def check(browser, path, build, shots, axe):
     page.goto(path.as_uri(), wait_until="load")
     wait_loaded(page)
     unsettled = browser_input.settle(page)
-    math = page.evaluate(TYPESET)
+    math = call(page, "typeset")
     widgets = settle(page, errors)
-    height = page.evaluate(HEIGHT)
+    height = call(page, "height")
     inputs, input_problems = browser_input.check(page)  # labels, Tab and keys, on a fresh page
     violations = run_axe(page, axe)
     id_problems = duplicate_ids(page, "1280x900")
-    broken_images = page.evaluate(IMAGES)
+    broken_images = call(page, "brokenImages")
     animations = check_animations(page)
     name = str(path.relative_to(build)).replace("/", "_").removesuffix(".html")
     panels, panel_problems = check_panels(page, name, shots, panel_rng(name))
     panel_problems += images_without_alt(page)
     panel_problems += browser_panels.check(page)  # labels, answers, the IK explanation
     module, module_problems = check_module(page)
-    page_has_module = page.evaluate("() => !!window.bookPanels")
+    page_has_module = call(page, "hasModule")
     page.screenshot(path=shots / f"{name}.png", full_page=True)
     chapter = path.relative_to(build).parts[0] == "chapters"
-    solutions = page.evaluate(SOLUTIONS) if chapter else []
+    solutions = call(page, "solutions") if chapter else []
     if solutions:
         page.screenshot(path=shots / f"{name}_solutions.png", full_page=True)
     violations_open, open_problems = axe_with_solutions_open(page, axe, "1280x900")
@@ -844,36 +574,6 @@ def panel_rng(page):
 MAX_PAGE_BYTES = 2_000_000
 MODULE_SAMPLES = 10_000
 MODULE_TOL = 1e-9
-
-PANEL_CONTROLS = """root => [...root.querySelectorAll('input, select')].map(c => ({
-  name: c.name, id: c.id, tag: c.tagName.toLowerCase(),
-  min: Number(c.min), max: Number(c.max), step: Number(c.step), value: c.value,
-  options: c.tagName === 'SELECT' ? [...c.options].map(o => o.value) : null,
-  label: (root.querySelector('label[for="' + c.id + '"]') || {}).textContent || ''}))"""
-
-SET_STATE = """(root, state) => {
-  const t0 = performance.now();
-  for (const [name, value] of Object.entries(state)) {
-    const c = root.querySelector('[name="' + name + '"]');
-    c.value = String(value);
-    c.dispatchEvent(new Event('input', {bubbles: true}));
-  }
-  return {...READ(root), ms: performance.now() - t0};
-}"""
-
-READ = """function READ(root) {
-  const r = root.querySelector('.panel-readout');
-  const named = {};
-  r.querySelectorAll('[data-value]').forEach(s => { named[s.dataset.value] = s.textContent; });
-  const solutions = [...r.querySelectorAll('[data-solution]')].map(li => ({
-    inside: li.dataset.inside === 'true',
-    angles: [...li.querySelectorAll('[data-angle]')].map(a => Number(a.textContent))}));
-  return {named, solutions, text: r.innerText, svg: root.querySelector('svg').innerHTML};
-}"""
-
-
-def _evaluate_with_read(page, body, *args):
-    return page.evaluate(f"(args) => {{ {READ}; return ({body})(...args); }}", list(args))
 
 
 def _random_state(rng, controls, kind):
@@ -982,45 +682,36 @@ def check_panels(page, name, shots, rng):
     panels = page.query_selector_all(".book-panel")
     reports, problems = [], []
     for n, root in enumerate(panels):
-        try:
-            page.wait_for_function("r => r.dataset.ready === 'true'", arg=root, timeout=10_000)
-        except PlaywrightTimeout:
+        if not wait_for(page, "panelReady", root, 10_000):
             problems.append(f"panel {n} never drew itself")
             continue
         kind = root.get_attribute("data-kind")
-        panel_data = page.evaluate(
-            "r => JSON.parse(r.querySelector('script.panel-data').textContent).panel",
-            root,
-        )
-        controls = page.evaluate(PANEL_CONTROLS, root)
+        panel_data = call(page, "panelData", root)
+        controls = call(page, "panelInputs", root)
         start = {c["name"]: c["value"] for c in controls}
         root.screenshot(path=shots / f"{name}_panel{n}_before.png")
         moved = []
         for c in controls:  # keyboard: one step of each control must redraw
-            before = _evaluate_with_read(page, "r => READ(r)", root)
+            before = call(page, "read", root)
             page.focus(f"#{c['id']}")
             at_end = c["tag"] != "select" and float(c["value"]) >= c["max"]
             page.keyboard.press(
                 "ArrowLeft" if at_end else "ArrowDown" if c["tag"] == "select" else "ArrowRight"
             )
-            after = _evaluate_with_read(page, "r => READ(r)", root)
+            after = call(page, "read", root)
             if not c["label"].strip():
                 problems.append(f"panel {n} ({kind}): control {c['name']} has no label")
-            value = page.eval_on_selector(f"#{c['id']}", "c => c.value")
+            value = call(page.locator(f"#{c['id']}"), "value")
             if value == c["value"]:
                 problems.append(f"panel {n} ({kind}): the key did not move {c['name']}")
             elif after["svg"] == before["svg"]:
                 problems.append(f"panel {n} ({kind}): moving {c['name']} by key redrew nothing")
-            page.eval_on_selector(
-                f"#{c['id']}",
-                "(c, v) => { c.value = v; c.dispatchEvent(new Event('input', {bubbles: true})); }",
-                c["value"],
-            )
+            page.locator(f"#{c['id']}").evaluate("(c, v) => bookCheck.setValue([c, v])", c["value"])
             moved.append(c["name"])
         for c in controls:  # drag: the first slider, from its thumb to a quarter of its track
             if c["tag"] == "input":
-                _evaluate_with_read(page, SET_STATE, root, start)
-                before = _evaluate_with_read(page, "r => READ(r)", root)
+                call(page, "setState", [root, start])
+                before = call(page, "read", root)
                 box = page.locator(f"#{c['id']}").bounding_box()
                 value = (float(c["value"]) - c["min"]) / (c["max"] - c["min"])
                 y = box["y"] + box["height"] / 2
@@ -1029,24 +720,24 @@ def check_panels(page, name, shots, rng):
                 target = 0.25 if value > 0.5 else 0.75
                 page.mouse.move(box["x"] + 8 + target * (box["width"] - 16), y, steps=5)
                 page.mouse.up()
-                after = _evaluate_with_read(page, "r => READ(r)", root)
+                after = call(page, "read", root)
                 root.screenshot(path=shots / f"{name}_panel{n}_after_dragging_{c['name']}.png")
                 if after["svg"] == before["svg"]:
                     problems.append(f"panel {n} ({kind}): dragging {c['name']} changed nothing")
                 break
         if kind in ("arm", "ik"):  # drag on the drawing turns the view
-            before = _evaluate_with_read(page, "r => READ(r)", root)
+            before = call(page, "read", root)
             box = root.query_selector("svg").bounding_box()
             page.mouse.move(box["x"] + 200, box["y"] + 200)
             page.mouse.down()
             page.mouse.move(box["x"] + 260, box["y"] + 220, steps=4)
             page.mouse.up()
-            if _evaluate_with_read(page, "r => READ(r)", root)["svg"] == before["svg"]:
+            if call(page, "read", root)["svg"] == before["svg"]:
                 problems.append(f"panel {n} ({kind}): dragging the view did not turn it")
         worst, svgs, answers, slowest, solved = {}, set(), set(), 0.0, 0
         for _ in range(STATES):
             state = _random_state(rng, controls, kind)
-            shown = _evaluate_with_read(page, SET_STATE, root, state)
+            shown = call(page, "setState", [root, state])
             # a planner's answer is its drawing and its read-out: two runs along the same
             # straight line with different steps draw the same path and read apart
             svgs.add(shown["svg"] + (shown["text"] if kind == "scenes" else ""))
@@ -1061,7 +752,7 @@ def check_panels(page, name, shots, rng):
             problems.append(
                 f"panel {n} ({kind}): {len(answers)} distinct answers drew only {len(svgs)} figures"
             )
-        _evaluate_with_read(page, SET_STATE, root, start)
+        call(page, "setState", [root, start])
         reports.append(
             {
                 "panel": n,
@@ -1078,7 +769,7 @@ def check_panels(page, name, shots, rng):
 
 def check_module(page):
     """The page's module against lib on random inputs: FK, IK slots, 3-RRR IK, blend."""
-    if not page.evaluate("() => !!window.bookPanels"):
+    if not call(page, "hasModule"):
         return None, []
     rng = np.random.default_rng(15)
     n = MODULE_SAMPLES
@@ -1092,16 +783,13 @@ def check_module(page):
             problems.append(f"module {name}: largest difference from lib {d:.3g}")
 
     q = rng.uniform(-np.pi, np.pi, (n, 5))
-    T = page.evaluate("qs => qs.map(q => bookPanels.fk(q))", q.tolist())
+    T = call(page, "fk", q.tolist())
     compare("fk", np.reshape(T, (n, 4, 4)), lynxmotion.fk(q))
     # targets: half reached by some posture, half anywhere near the arm; random pitch
     reach = lynxmotion.position(rng.uniform(-np.pi, np.pi, (n // 2, 5)))
     p = np.vstack([reach, rng.uniform([-0.35, -0.35, -0.2], [0.35, 0.35, 0.45], (n - n // 2, 3))])
     psi = rng.uniform(-np.pi, np.pi, n)
-    got = page.evaluate(
-        "args => args[0].map((p, i) => bookPanels.ikSlots(p, args[1][i]))",
-        [p.tolist(), psi.tolist()],
-    )
+    got = call(page, "ikSlots", [p.tolist(), psi.tolist()])
     solved = lynxmotion.ik_batch(p, psi)
     q_lib, ok_lib = solved.q, solved.ok
     ok_page = np.array([g["ok"] for g in got])
@@ -1110,9 +798,7 @@ def check_module(page):
     else:
         q_page = np.array([[s if s is not None else [np.nan] * 5 for s in g["q"]] for g in got])
         compare("ik", dh.wrap(q_page[ok_lib] - q_lib[ok_lib]), 0.0)
-        inside = page.evaluate(
-            "qs => qs.map(q => bookPanels.withinLimits(q))", q_lib[ok_lib].tolist()
-        )
+        inside = call(page, "withinLimits", q_lib[ok_lib].tolist())
         if inside != lynxmotion.within_limits(q_lib[ok_lib]).tolist():
             problems.append("module withinLimits differs from lib")
     robot = parallel.Planar3RRR()
@@ -1123,9 +809,7 @@ def check_module(page):
             rng.uniform(-np.pi / 2, np.pi / 2, n),
         ]
     )
-    legs = page.evaluate(
-        "ps => ps.map(p => bookPanels.rrrIk(...p).map(l => [l.ok, ...l.theta]))", poses.tolist()
-    )
+    legs = call(page, "rrrIk", poses.tolist())
     legs = np.array(legs, dtype=float)
     reach = robot.reachable(poses)
     if not np.array_equal(legs[:, :, 0].all(axis=1), reach):
@@ -1135,21 +819,14 @@ def check_module(page):
     args = np.column_stack(
         [rng.uniform(0.01, 1, 1000), rng.uniform(0.02, 0.3, 1000), rng.uniform(1, 10, 1000)]
     )
-    T_page = page.evaluate("xs => xs.map(x => bookPanels.blend(...x).T)", args.tolist())
+    T_page = call(page, "blendT", args.tolist())
     compare("blend_T", T_page, [trajectory.blend_profile(*a).t[-1] for a in args])
     return worst, problems
 
 
-ALTS = """() => [...document.querySelectorAll('article img')].filter(i => {
-  const alt = (i.getAttribute('alt') || '').trim();
-  const file = (i.getAttribute('src') || '').split('/').pop();
-  return !alt || alt === file || alt.endsWith(file) || alt.split(/\\s+/).length < 3;
-}).map(i => (i.getAttribute('alt') || i.getAttribute('src') || '').slice(0, 60))"""
-
-
 def images_without_alt(page):
     """A figure's alt text must say what it shows: not missing, not its file name."""
-    bare = page.evaluate(ALTS)
+    bare = call(page, "imagesWithoutAlt")
     return [f"{len(bare)} images without alt text: {bare[:3]}"] if bare else []
 
 
@@ -1256,23 +933,10 @@ def reading_lines(report):
 # loopback, which must be reported, gather no ICE candidate, and send the server nothing;
 # and on one page that passes. A check that passes what it should fail fails the run.
 
-SELF_TEST_PAGE = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1"><title>{name}</title>
-<style>article {{ max-width: 40em; }} pre {{ overflow-x: auto; }}</style></head>
-<body>{outside}<main><h1>{name}</h1><article><p>A page of the self-test.</p>{body}</article>
-</main></body></html>"""
-# a worked solution as sphinx-togglebutton draws one: closed until its button is clicked
-SOLUTION = """<div class="solution dropdown admonition"><p class="admonition-title">Solution
-<button class="toggle-button" aria-expanded="false">Show</button></p>
-<section style="display: none">CONTENT</section></div>
-<script>document.querySelectorAll('button.toggle-button').forEach(b => b.onclick = () => {
-  b.closest('.solution').querySelector('section').style.display = 'block'; });</script>"""
+SELF_TEST_PAGE = (SCRIPTS / "reading-page.html").read_text()  # {name}, {outside}, {body}
+SOLUTION = (SCRIPTS / "solution.html").read_text()  # CONTENT: what it holds
 FORMULA = '<span style="white-space: nowrap">a<sub>3</sub> e<sup>iq</sup> + ' * 8 + "</span>"
-WEBRTC_PAGE = """<script>
-const pc = new RTCPeerConnection({iceServers: [{urls: 'stun:127.0.0.1:STUN_PORT'}]});
-pc.createDataChannel('probe');
-pc.createOffer().then(o => pc.setLocalDescription(o));
-</script>"""
+WEBRTC_PAGE = (SCRIPTS / "webrtc-page.html").read_text()  # asks STUN_PORT
 SELF_TESTS = {  # page: (body, what must be reported at 1280 px, and at 390 px)
     # a list of strings: each must be reported
     "duplicate-id": (
@@ -1368,10 +1032,6 @@ SELF_TESTS = {  # page: (body, what must be reported at 1280 px, and at 390 px)
 SELF_TESTS_OUTSIDE = {"wide-header": '<header style="width: 1500px">The header</header>'}
 
 
-ICE_GATHERED = """() => (window.__bookPeers || []).length > 0
-  && window.__bookPeers.every(pc => pc.iceGatheringState === 'complete')"""
-
-
 def reading_problems(browser, path, axe, phone, linger=False):
     """axe (solutions closed, then open), the overflow check and the network block on one
     page at one size, as the book's pages get them; ``linger``: the page keeps its context
@@ -1385,9 +1045,7 @@ def reading_problems(browser, path, axe, phone, linger=False):
     problems += axe_with_solutions_open(page, axe, size)[1]
     problems += overflow_problems(overflowing(page, phone), size, sideways=phone)
     if linger:  # until every peer connection has gathered what it could (with ARGS: nothing)
-        try:
-            page.wait_for_function(ICE_GATHERED, timeout=10_000)
-        except PlaywrightTimeout:
+        if not wait_for(page, "iceGathered", None, 10_000):
             problems.append("a peer connection was still gathering ICE candidates after 10 s")
     context.close()
     return problems + network_problems(net)
@@ -1402,7 +1060,7 @@ def reading_cases(folder, stun_port):
         linger = "STUN_PORT" in body
         body = body.replace("STUN_PORT", str(stun_port))
         outside = SELF_TESTS_OUTSIDE.get(name, "")
-        path.write_text(SELF_TEST_PAGE.format(name=name, body=body, outside=outside))
+        path.write_text(fill(SELF_TEST_PAGE, name=name, body=body, outside=outside))
         for phone, want in zip((False, True), expected, strict=True):
             cases.append((name, str(path), phone, want, linger))
     return cases

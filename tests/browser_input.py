@@ -28,8 +28,9 @@ by lib/panels/view.js) and of an animation player (``div.animation``, lib/plotti
   key that operates it (an arrow on a slider or a select, Enter or Space on a button) changes
   the panel's drawing or the player's frame (the speed slider: the speed it shows), or the
   panel's drawing says why it cannot (a line that names the control and says it changes
-  nothing: SAYS_WHY). The key's opposite puts a slider or select back: the picture is the
-  one before. Each control is operated twice (ROUNDS), each time required to change it.
+  nothing: saysWhy in tests/browser/input.js). The key's opposite puts a slider or select
+  back: the picture is the one before. Each control is operated twice (ROUNDS), each time
+  required to change it.
 - ``check_touch(page)``, on the phone (touch, no mouse): every control is tapped (a slider
   away from its thumb, a select then its next option picked, a button at its centre), the
   tapped point must be on the control (not under another element), and the tap must change
@@ -54,6 +55,7 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 from PIL import Image
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from lib import widgets
 from lib.plotting.player import Animation, animation_html
@@ -64,6 +66,31 @@ EVENT_WAIT_MS = 2000  # the longest a key or a tap may take to reach its control
 PLAY_WAIT_MS = 4000  # how long a player that was started may take to show its next frame
 SETTLE_MS = 120_000  # the longest a page may take to settle (below), on a busy machine too
 
+SCRIPTS = Path(__file__).parent / "browser"  # the check's JavaScript, HTML and CSS
+
+
+def call(target, name, arg=None):
+    """``bookCheck[name](arg)`` in a page, a frame or (as its argument) an element: the
+    functions of tests/browser/*.js, which every page the check opens is given."""
+    return target.evaluate(f"a => bookCheck.{name}(a)", arg)
+
+
+def fill(template, **parts):
+    """A page of tests/browser/*.html with each ``{name}`` in it replaced by its part (in one
+    pass over the page: a part is never read for names)."""
+    return re.sub(r"\{(\w+)\}", lambda m: parts.get(m[1], m[0]), template)
+
+
+def wait_for(page, name, arg=None, timeout=SETTLE_MS):
+    """Until ``bookCheck[name](arg)`` holds, looked at once a frame, at most ``timeout`` ms:
+    whether it came to hold."""
+    try:
+        page.wait_for_function(f"a => bookCheck.{name}(a)", arg=arg, timeout=timeout, polling="raf")
+        return True
+    except PlaywrightTimeout:  # the condition never held
+        return False
+
+
 # A page has settled when it has loaded, its fonts are ready, every image not left to load
 # when scrolled to has loaded and is decoded, every panel and player has drawn itself
 # (data-ready), and, where it holds math, MathJax has started, its startup promise has
@@ -71,323 +98,19 @@ SETTLE_MS = 120_000  # the longest a page may take to settle (below), on a busy 
 # typeset (a .math element without its mjx-container is a typesetting still pending: MathJax
 # 3.2's typesetPromise chains nothing). Nothing is counted on the page, Tab stops above all,
 # before then: MathJax's formulas were Tab stops, and a count taken as it typeset missed them.
-SETTLED = """() => document.readyState === 'complete' && document.fonts.status === 'loaded'
-  && [...document.images].every(i => i.complete || i.loading === 'lazy')
-  && [...document.querySelectorAll('.book-panel, div.animation')]
-       .every(r => r.dataset.ready === 'true')
-  && (!document.querySelector('.math')
-      || !!(window.MathJax && MathJax.startup && MathJax.startup.promise)
-         && [...document.querySelectorAll('.math')].every(m => m.querySelector('mjx-container')))"""
-SETTLE = """async () => {
-  await document.fonts.ready;
-  if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
-    for (let p = null; p !== MathJax.startup.promise;) { p = MathJax.startup.promise; await p; }
-  }
-  await Promise.all([...document.images].filter(i => i.complete || i.loading !== 'lazy')
-                                        .map(i => i.decode().catch(() => null)));
-  await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
-}"""
-UNSETTLED = """() => {
-  const out = [];
-  if (document.readyState !== 'complete') out.push('not loaded');
-  if (document.fonts.status !== 'loaded') out.push('fonts loading');
-  const images = [...document.images].filter(i => !i.complete && i.loading !== 'lazy').length;
-  if (images) out.push(images + ' images loading');
-  const roots = [...document.querySelectorAll('.book-panel, div.animation')]
-    .filter(r => r.dataset.ready !== 'true').length;
-  if (roots) out.push(roots + ' panels or players not drawn');
-  const math = [...document.querySelectorAll('.math')]
-    .filter(m => !m.querySelector('mjx-container')).length;
-  if (math) out.push(math + ' formulas untypeset'
-                     + (window.MathJax && MathJax.startup ? '' : ' (MathJax not started)'));
-  return out.join(', ');
-}"""
-# a frame drawn after what a key or a tap set off
-NEXT_FRAME = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
-
-
 def settle(page):
-    """Wait until the page has settled (SETTLED, then SETTLE's promises: what resolves may
-    start more, so until both hold together), at most SETTLE_MS. Returns what was still
-    missing then (a problem of the page), or ''."""
+    """Wait until the page has settled (bookCheck.settled, then the promises of
+    bookCheck.settle: what resolves may start more, so until both hold together), at most
+    SETTLE_MS. Returns what was still missing then (a problem of the page), or ''."""
     for _ in range(5):
-        try:
-            page.wait_for_function(SETTLED, timeout=SETTLE_MS, polling="raf")
-        except Exception:  # noqa: BLE001 - a page that does not settle is the finding
-            return f"the page had not settled after {SETTLE_MS / 1000:.0f} s: " + page.evaluate(
-                UNSETTLED
+        if not wait_for(page, "settled"):
+            return f"the page had not settled after {SETTLE_MS / 1000:.0f} s: " + call(
+                page, "unsettled"
             )
-        page.evaluate(SETTLE)
-        if page.evaluate(SETTLED):
+        call(page, "settle")
+        if call(page, "settled"):
             return ""
-    return "the page did not settle: it kept changing (" + page.evaluate(UNSETTLED) + ")"
-
-
-# Whether a panel's drawing says why a control cannot change it, so that an unchanged drawing
-# is no fault: a line at its foot that names the control (its label's words before a unit in
-# brackets) and says that it changes nothing. So do the planners' panel (lib/widgets.py
-# _bug_notes: "Bug1 senses by touch: the range R changes nothing"; "the segment to the goal is
-# free: every planner takes it") and the 3-RRR's out of reach (lib/panels/view.js: "the
-# working mode chooses among solutions: here there are none"). Any other line says nothing of
-# why: a scene's title is written on every drawing, and a target out of reach still moves
-# with its sliders (the reason in red is redrawn with it).
-SAYS_WHY = r"""
-const SAYS_UNCHANGED = /changes nothing|every planner takes it|here there are none/;
-function saysWhy(svg, label) {
-  const name = String(label || '').replace(/\[.*$/, '').trim().toLowerCase();
-  // the explanation's lines read as one text: a sentence may wrap onto the next line
-  const said = [...svg.querySelectorAll('.explain text')]
-    .filter(t => t.getBBox().width > 0)
-    .map(t => t.textContent.toLowerCase().trim()).join(' ');
-  return name !== '' && SAYS_UNCHANGED.test(said) && said.includes(name);
-}
-"""
-
-# the JavaScript every evaluation below starts with
-JS = r"""
-const ROOTS = '.book-panel, div.animation';
-const CONTROLS = ['input', 'select', 'button'].flatMap(t =>
-  ['.book-panel ', 'div.animation '].map(r => r + t)).join(', ');
-const controls = () => [...document.querySelectorAll(CONTROLS)];
-function where(c) {
-  const root = c.closest(ROOTS);
-  const all = [...document.querySelectorAll(root.matches('.book-panel') ? '.book-panel'
-                                                                          : 'div.animation')];
-  const n = all.indexOf(root);
-  const name = c.dataset.act || c.name || (c.className || '').replace('anim-', '') || c.id;
-  return root.matches('.book-panel')
-    ? `panel ${n} (${root.dataset.kind}) control ${name}`
-    : `player ${n} control ${name}`;
-}
-SAYS_WHY_JS
-function picture(c) {  // what a control changes: the panel's drawing, the player's frame
-  const root = c.closest(ROOTS);
-  if (root.matches('.book-panel')) {
-    const svg = root.querySelector('svg');
-    const label = c.labels && c.labels[0] ? c.labels[0].textContent : c.name;
-    return {shown: svg.innerHTML, explained: saysWhy(svg, label)};
-  }
-  const img = root.querySelector('img');
-  const play = root.querySelector('button[data-act="play"]');
-  const speed = root.querySelector('output[for$="-speed"]');
-  return {shown: c.matches('.anim-speed') ? (speed ? speed.textContent : '') : img.src,
-          explained: false, playing: play ? play.getAttribute('aria-label') : ''};
-}
-const canvas = document.createElement('canvas');
-canvas.width = canvas.height = 1;
-const pen = canvas.getContext('2d', {willReadFrequently: true});
-function rgba(css) {  // any CSS colour as [r, g, b, a], a from 0 to 1
-  pen.clearRect(0, 0, 1, 1);
-  pen.fillStyle = 'rgba(0, 0, 0, 0)';
-  pen.fillStyle = css;
-  pen.fillRect(0, 0, 1, 1);
-  const d = pen.getImageData(0, 0, 1, 1).data;
-  return [d[0], d[1], d[2], d[3] / 255];
-}
-const over = (top, below) => [0, 1, 2].map(i => top[i] * top[3] + below[i] * (1 - top[3]))
-                                      .concat([1]);
-function luminance(c) {
-  const [r, g, b] = c.slice(0, 3).map(v => {
-    v /= 255;
-    return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4;
-  });
-  return 0.2126 * r + 0.7152 * g + 0.0722 * b;
-}
-function background(el) {  // the opaque colour behind el: its ancestors' backgrounds composed
-  const layers = [];
-  for (let e = el; e; e = e.parentElement) {
-    const s = getComputedStyle(e);
-    if (s.backgroundImage !== 'none') return {image: true};
-    const c = rgba(s.backgroundColor);
-    if (c[3] > 0) layers.push(c);
-    if (c[3] >= 1) break;
-  }
-  return {colour: layers.reverse().reduce((below, top) => over(top, below), [255, 255, 255, 1])};
-}
-function opacity(el) {
-  let o = 1;
-  for (let e = el; e; e = e.parentElement) o *= Number(getComputedStyle(e).opacity);
-  return o;
-}
-function clipRect(e, s) {  // the box an element clips its content to, or null
-  const r = e.getBoundingClientRect();
-  let box = null;
-  if (s.overflowX !== 'visible' || s.overflowY !== 'visible') {
-    const [x, y] = [r.left + e.clientLeft, r.top + e.clientTop];
-    box = {left: x, top: y, right: x + e.clientWidth, bottom: y + e.clientHeight};
-    if (s.overflowX === 'visible') { box.left = -Infinity; box.right = Infinity; }
-    if (s.overflowY === 'visible') { box.top = -Infinity; box.bottom = Infinity; }
-  }
-  const m = s.clip.match(/^rect\((.*)\)$/);
-  if (m && ['absolute', 'fixed'].includes(s.position)) {
-    const [t, rt, b, l] = m[1].split(/[\s,]+/);
-    const at = (v, from, auto) => (v === 'auto' ? auto : from + parseFloat(v));
-    const c = {top: at(t, r.top, r.top), right: at(rt, r.left, r.right),
-               bottom: at(b, r.top, r.bottom), left: at(l, r.left, r.left)};
-    box = box ? {left: Math.max(box.left, c.left), top: Math.max(box.top, c.top),
-                 right: Math.min(box.right, c.right), bottom: Math.min(box.bottom, c.bottom)} : c;
-  }
-  return box;
-}
-function seen(label, icon, c, note = {}) {  // why a label (text, or an icon) is not seen, or ''
-  const rects = [];
-  if (icon) {
-    const r = label.getBoundingClientRect();
-    if (r.width > 0 && r.height > 0) rects.push(r);
-  } else {
-    const range = document.createRange();
-    range.selectNodeContents(label);
-    rects.push(...[...range.getClientRects()].filter(r => r.width > 0 && r.height > 0));
-  }
-  if (!rects.length) return 'no text or icon is drawn (no box)';
-  // an icon by its box; a text by the size its type is drawn at (below): its box is the
-  // font's ascent and descent, 1.0 to 1.19 times its type among the fonts at hand, so a box
-  // rule would judge the font rather than the type
-  const tall = Math.max(...rects.map(r => r.height));
-  if (icon && (tall < 12 || Math.min(...rects.map(r => r.width)) < 12))
-    return `drawn only ${tall.toFixed(1)} px high`;
-  const view = {left: 0, top: 0, right: Math.min(innerWidth, document.documentElement.clientWidth),
-                bottom: innerHeight};
-  const clips = [['the window', view]];
-  for (let e = label; e; e = e.parentElement) {
-    const s = getComputedStyle(e);
-    const tag = e.tagName.toLowerCase();
-    if (s.clipPath !== 'none') return `clipped by clip-path ${s.clipPath} (on ${tag})`;
-    const box = clipRect(e, s);
-    if (box) clips.push([e === label ? 'its own box' : `a ${tag}`, box]);
-  }
-  for (const r of rects) {
-    for (const [name, b] of clips) {
-      const w = Math.max(0, Math.min(r.right, b.right) - Math.max(r.left, b.left));
-      const h = Math.max(0, Math.min(r.bottom, b.bottom) - Math.max(r.top, b.top));
-      if (w < 0.9 * r.width || h < 0.9 * r.height)
-        return (name === 'the window' ? 'off screen' : `clipped by ${name}`)
-          + ` (${Math.round(100 * w * h / (r.width * r.height))} % of it shown)`;
-    }
-  }
-  const s = getComputedStyle(label);
-  if (s.visibility !== 'visible') return `visibility ${s.visibility}`;
-  const r = rects[0];
-  const hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
-  const own = hit && (hit === label || label.contains(hit) || hit === c);
-  if (!own) return `under another element (${hit ? hit.tagName.toLowerCase() + '.'
-                                              + String(hit.className).split(' ')[0] : 'none'})`;
-  const contrast = (colour, below) => {
-    const [a, b] = [luminance(over(colour, below)), luminance(below)];
-    return (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
-  };
-  const say = (colour, below) => ` (colour rgba(${colour.map(v => +v.toFixed(2))})`
-    + ` over rgb(${below.slice(0, 3)}))`;
-  if (icon) {
-    const bg = background(label);
-    if (bg.image) return 'on a background image, whose contrast this check cannot judge';
-    const paint = [...label.querySelectorAll('path, rect, circle, polygon, use')].map(p => {
-      const ps = getComputedStyle(p);
-      const fill = ps.fill !== 'none' ? ps.fill : ps.stroke;
-      const a = rgba(fill);
-      a[3] *= Number(ps.fillOpacity) * opacity(p);
-      return a;
-    });
-    if (!paint.length) return 'an icon with nothing drawn in it';
-    const colour = paint.reduce((a, b) => (a[3] >= b[3] ? a : b));
-    const ratio = contrast(colour, bg.colour);
-    note.ratio = ratio;
-    if (ratio < 3) return `contrast ${ratio.toFixed(2)}:1, under 3:1` + say(colour, bg.colour);
-    return '';
-  }
-  // a text label: each of its texts as drawn by the element that holds it (a label may hold
-  // markup: a span of its own colour, opacity or visibility), at the size it is drawn at
-  const texts = [];
-  const walker = document.createTreeWalker(label, NodeFilter.SHOW_TEXT);
-  while (walker.nextNode()) {
-    if (walker.currentNode.textContent.trim()) texts.push(walker.currentNode);
-  }
-  if (!texts.length) return 'no text in it';
-  let worst = null;
-  for (const t of texts) {
-    const holder = t.parentElement;
-    const hs = getComputedStyle(holder);
-    if (hs.visibility !== 'visible')
-      return `visibility ${hs.visibility} (on its text's ${holder.tagName.toLowerCase()})`;
-    const size = drawnSize(t, hs);
-    note.size = Math.min(note.size ?? Infinity, size);
-    if (size < 12) return `type of ${+size.toFixed(1)} px, under 12 px`;
-    const bg = background(holder);
-    if (bg.image) return 'on a background image, whose contrast this check cannot judge';
-    const colour = rgba(hs.webkitTextFillColor || hs.color);
-    colour[3] *= opacity(holder);
-    const bold = Number(hs.fontWeight) >= 700;
-    const need = size >= 24 || (bold && size >= 18.66) ? 3 : 4.5;
-    const ratio = contrast(colour, bg.colour);
-    if (!worst || ratio / need < worst.ratio / worst.need) worst = {ratio, need, colour, bg};
-  }
-  note.ratio = worst.ratio;
-  if (worst.ratio < worst.need) return `contrast ${worst.ratio.toFixed(2)}:1, under`
-    + ` ${worst.need}:1` + say(worst.colour, worst.bg.colour);
-  return '';
-}
-function drawnSize(t, style) {  // the size text t is drawn at: its type's, times any scale
-  // (a transform or a zoom of an ancestor), from its height against the same text unscaled
-  const range = document.createRange();
-  range.selectNodeContents(t);
-  const rects = [...range.getClientRects()].filter(r => r.height > 0);
-  if (!rects.length) return 0;
-  // the probe hangs from <html>, so it is drawn at whatever scale <html> itself has (a
-  // transform, a scale or a zoom on it): a ruler 100 px high beside it measures that scale,
-  // and the probe's height is divided by it; font-size-adjust none keeps an adjusted type
-  // (on <html> or on the label) from counting as unscaled
-  const probe = document.createElement('span');
-  probe.style.cssText = 'position:absolute;left:0;top:0;visibility:hidden;white-space:pre;'
-    + 'line-height:normal;transform:none;zoom:1;font-size-adjust:none';
-  for (const k of ['fontFamily', 'fontSize', 'fontStyle', 'fontWeight', 'fontStretch',
-                   'fontVariant', 'letterSpacing']) probe.style[k] = style[k];
-  probe.textContent = t.textContent.trim();
-  const ruler = document.createElement('div');
-  ruler.style.cssText = 'position:absolute;left:0;top:0;visibility:hidden;width:1px;'
-    + 'height:100px;padding:0;border:0;margin:0;transform:none;zoom:1';
-  document.documentElement.append(probe, ruler);
-  range.selectNodeContents(probe);
-  const rootScale = ruler.getBoundingClientRect().height / 100;
-  const own = Math.max(...[...range.getClientRects()].map(r => r.height), 0) / (rootScale || 1);
-  probe.remove();
-  ruler.remove();
-  const size = parseFloat(style.fontSize);
-  return own > 0 ? size * Math.max(...rects.map(r => r.height)) / own : size;
-}
-function labelOf(c) {  // [element, is it an icon, its text]
-  if (c.tagName === 'BUTTON') {
-    if (c.innerText.trim()) return [c, false, c.innerText.trim()];
-    const icon = [...c.querySelectorAll('svg, img')].find(i =>
-      !i.hasAttribute('hidden') && getComputedStyle(i).display !== 'none');
-    return icon ? [icon, true, ''] : [null, false, ''];
-  }
-  let label = c.labels && c.labels[0];
-  if (!label && c.getAttribute('aria-labelledby'))
-    label = document.getElementById(c.getAttribute('aria-labelledby').split(' ')[0]);
-  return label ? [label, false, label.textContent.trim()] : [null, false, ''];
-}
-"""
-JS = JS.replace("SAYS_WHY_JS", SAYS_WHY)
-
-LABELS = (
-    "() => {"
-    + JS
-    + """
-  const out = [];
-  for (const c of controls()) {
-    const [label, icon, text] = labelOf(c);
-    let why = label ? '' : 'no label';
-    const note = {};
-    if (label) {
-      c.scrollIntoView({block: 'center', inline: 'nearest'});
-      why = seen(label, icon, c, note);
-    }
-    out.push({where: where(c), text, icon, why, ...note});
-  }
-  window.scrollTo(0, 0);
-  return out;
-}"""
-)
+    return "the page did not settle: it kept changing (" + call(page, "unsettled") + ")"
 
 
 class _Declared(HTMLParser):
@@ -437,7 +160,7 @@ def accessible_names(page):
     cdp = page.context.new_cdp_session(page)
     try:
         root = cdp.send("DOM.getDocument", {"depth": 0})["root"]["nodeId"]
-        selector = page.evaluate("() => {" + JS + "; return CONTROLS; }")
+        selector = call(page, "controlsSelector")
         ids = cdp.send("DOM.querySelectorAll", {"nodeId": root, "selector": selector})["nodeIds"]
         names = []
         for node in ids:
@@ -469,48 +192,6 @@ FOCUS_NEAR = 10  # px: a focus indicator is drawn within this distance of its co
 FOCUS_CONTRAST = 3.0  # its pixels differ this much from the unfocused ones, on at least half
 # the control's perimeter (a 1 px line along two of its sides)
 
-HIDE_STYLE = """
-[data-input-hide=text], [data-input-hide=text] *, [data-input-hide=text]::before,
-[data-input-hide=text]::after {
-  color: transparent !important; -webkit-text-fill-color: transparent !important;
-  -webkit-text-stroke-color: transparent !important; text-shadow: none !important;
-  text-decoration-color: transparent !important; caret-color: transparent !important; }
-[data-input-hide=all], [data-input-hide=all] *, [data-input-hide=all]::before,
-[data-input-hide=all]::after { visibility: hidden !important; }
-"""
-
-BOXES = (
-    "k => {"
-    + JS
-    + """
-  const c = controls()[k];
-  c.scrollIntoView({block: 'center', inline: 'nearest'});
-  const [label, icon] = labelOf(c);
-  const box = r => ({x: r.left, y: r.top, width: r.width, height: r.height});
-  let rects = [];
-  if (label && icon) rects = [label.getBoundingClientRect()];
-  else if (label) {
-    const range = document.createRange();
-    range.selectNodeContents(label);
-    rects = [...range.getClientRects()];
-  }
-  return {control: box(c.getBoundingClientRect()),
-          label: rects.filter(r => r.width > 0 && r.height > 0).map(box), icon,
-          view: {width: document.documentElement.clientWidth, height: innerHeight}};
-}"""
-)
-HIDE = (
-    "([k, what]) => {"
-    + JS
-    + """
-  const c = controls()[k];
-  const [label, icon] = labelOf(c);
-  document.querySelectorAll('[data-input-hide]').forEach(e => e.removeAttribute('data-input-hide'));
-  if (what === 'control') c.dataset.inputHide = 'all';
-  if (what === 'label' && label) label.dataset.inputHide = icon ? 'all' : 'text';
-}"""
-)
-
 
 def _union(boxes, view, margin=0):
     """The box around ``boxes`` (x, y, width, height), ``margin`` wider, inside the window, on
@@ -526,20 +207,6 @@ def _union(boxes, view, margin=0):
     return {"x": x0, "y": y0, "width": x1 - x0, "height": y1 - y0}
 
 
-# What _shot keeps still while the controls' checks run: no transition, animation or blinking
-# caret moves a pixel between two shots (as Playwright's screenshot(animations="disabled",
-# caret="hide") does for each shot, at three times the cost); UNSTILL takes it away after them
-STILL = """() => {
-  const at = {x: visualViewport.pageLeft, y: visualViewport.pageTop, ratio: devicePixelRatio};
-  if (document.getElementById('input-still')) return at;
-  const s = document.createElement('style');
-  s.id = 'input-still';
-  s.textContent = '*, *::before, *::after { transition: none !important;'
-    + ' animation: none !important; caret-color: transparent !important; }';
-  document.head.appendChild(s);
-  return at;
-}"""
-UNSTILL = "() => { const s = document.getElementById('input-still'); if (s) s.remove(); }"
 _SESSIONS = {}  # page: its DevTools session
 
 
@@ -548,7 +215,7 @@ def _shot(page, clip):
     through the DevTools protocol, as PNG (exactly the pixels), where a CSS pixel is a pixel of
     the screen; on a screen of more (the phone's), by Playwright, which keeps the page's pixel
     ratio (a capture by the protocol at one pixel per CSS pixel would leave it at 1)."""
-    at = page.evaluate(STILL)
+    at = call(page, "still")
     if at["ratio"] != 1:
         png = page.screenshot(clip=clip, scale="css", animations="disabled", caret="hide")
     else:
@@ -588,16 +255,16 @@ def _inside(contrast, clip, boxes):
 def drawn(page, k):
     """Control k and its label as drawn: (why the control is not seen or '', why its label is
     not seen or '', the share of the label's boxes its text inks)."""
-    boxes = page.evaluate(BOXES, k)
+    boxes = call(page, "boxes", k)
     clip = _union([boxes["control"], *boxes["label"]], boxes["view"], 2)
     if clip is None:
         return "it is not in the window", "", None
     shown = _shot(page, clip)
-    page.evaluate(HIDE, [k, "control"])
+    call(page, "hide", [k, "control"])
     without = _shot(page, clip)
-    page.evaluate(HIDE, [k, "label"])
+    call(page, "hide", [k, "label"])
     unlabelled = _shot(page, clip)
-    page.evaluate(HIDE, [k, ""])
+    call(page, "hide", [k, ""])
     marks = _contrast(shown, without) >= ICON_CONTRAST
     marks &= _inside(marks, clip, [boxes["control"]])
     control = ""
@@ -626,15 +293,15 @@ def labels(page, size):
     """Every control's label seen, and its accessible name holding it: (report, problems);
     the report counts the controls and gives the least contrast and the smallest type of
     their text labels."""
-    found = page.evaluate(LABELS)
+    found = call(page, "labels")
     names = accessible_names(page)
     problems = []
-    style = page.add_style_tag(content=HIDE_STYLE)
+    style = page.add_style_tag(path=SCRIPTS / "hide.css")
     try:
         pixels = [drawn(page, k) for k in range(len(found))]
     finally:
         style.evaluate("s => s.remove()")
-        page.evaluate(UNSTILL)
+        call(page, "unstill")
         page.evaluate("() => window.scrollTo(0, 0)")
     inks = [
         share
@@ -674,137 +341,11 @@ def labels(page, size):
 
 
 # ------------------------------------------------------------------ Tab
-# getting the control's state ready for its key or tap: a player's "first frame" button is
-# tried away from the first frame, its "last frame" away from the last
-PREPARE = (
-    "k => {"
-    + JS
-    + """
-  const c = controls()[k];
-  const root = c.closest(ROOTS);
-  const frame = root.querySelector('input.anim-frame');
-  const act = c.dataset.act || '';
-  const setFrame = v => {
-    frame.value = v;
-    frame.dispatchEvent(new Event('input', {bubbles: true}));
-  };
-  if (frame && act === 'first' && Number(frame.value) === 0) setFrame(Math.floor(frame.max / 2));
-  if (frame && act === 'last' && Number(frame.value) === Number(frame.max)) setFrame(0);
-  const out = {where: where(c), tag: c.tagName.toLowerCase(), type: c.type || '', act,
-               before: picture(c)};
-  if (c.matches('input[type=range]')) {
-    const frac = (c.value - c.min) / ((c.max - c.min) || 1);
-    const up = Number(c.value) < Number(c.max);
-    Object.assign(out, {frac, key: up ? 'ArrowRight' : 'ArrowLeft',
-                        back: up ? 'ArrowLeft' : 'ArrowRight'});
-  } else if (c.tagName === 'SELECT') {
-    const up = c.selectedIndex < c.options.length - 1;
-    Object.assign(out, {key: up ? 'ArrowDown' : 'ArrowUp', back: up ? 'ArrowUp' : 'ArrowDown',
-                        next: c.options[c.selectedIndex + (up ? 1 : -1)].value});
-  } else {  // buttons: Enter on some, Space on others, so that both keys are tried
-    out.key = ['previous', 'next'].includes(act) ? 'Space' : 'Enter';
-  }
-  return out;
-}"""
-)
-
-PICTURE = "k => {" + JS + "; return picture(controls()[k]); }"
-
-FOCUS_STYLE = """e => {
-  const s = getComputedStyle(e);
-  return [s.outlineStyle, s.outlineWidth, s.outlineColor, s.outlineOffset, s.boxShadow]
-    .join('|');
-}"""
-
-# What Tab may stop on, counted on the settled page: every focusable element shown, and every
-# box that scrolls (Chromium makes a scroller a stop of its own)
-TAB_STOPS = """function tabStops() {
-  return [...document.querySelectorAll('*')].filter(e => e.getClientRects().length && (
-    e.tabIndex >= 0 && !e.disabled || /auto|scroll/.test(getComputedStyle(e).overflow)
-      && (e.scrollWidth > e.clientWidth || e.scrollHeight > e.clientHeight))).length;
-}"""
-
-WALK_START = (
-    "() => {"
-    + JS
-    + TAB_STOPS
-    + """
-  const style = """
-    + FOCUS_STYLE
-    + """;
-  window.__inputWalk = controls().map(style);
-  // From the top of the page: where the focus was (even blurred) Tab may start from (on
-  // Chromium 150, after the labels' check, it started mid-page), so the walk starts from a
-  // mark of its own, focused, first in the body and no Tab stop itself (walkEnd removes it)
-  const mark = Object.assign(document.createElement('span'), {id: 'input-walk-start',
-                                                               tabIndex: -1});
-  mark.style.cssText = 'position:absolute;left:0;top:0;width:1px;height:1px;outline:none';
-  document.body.prepend(mark);
-  mark.focus({preventScroll: true});
-  window.scrollTo(0, 0);
-  return {controls: window.__inputWalk.length, tabbable: tabStops(),
-          panels: [...document.querySelectorAll('.book-panel')].map(p => p.dataset.kind)};
-}"""
-)
-
-# the first Tab stop of the page: a skip link, to the element that holds the content?
-SKIP_LINK = """() => {
-  const e = document.activeElement;
-  const href = e && e.tagName === 'A' ? e.getAttribute('href') || '' : '';
-  const target = href.length > 1 && href.startsWith('#')
-    ? document.getElementById(decodeURIComponent(href.slice(1))) : null;
-  const content = document.querySelector('article') || document.querySelector('main');
-  const ok = !!(target && content && (target.contains(content)
-                                      || target.matches('main, [role=main]')));
-  const name = !e || e === document.body ? 'nothing'
-    : `${e.tagName.toLowerCase()} ${JSON.stringify((e.textContent || '').trim().slice(0, 40))}`
-      + (href ? ` to ${href}` : '');
-  return {ok, name};
-}"""
-
-WALK_AT = (
-    "() => {"
-    + JS
-    + """
-  const style = """
-    + FOCUS_STYLE
-    + """;
-  const e = document.activeElement;
-  const k = controls().indexOf(e);
-  const outside = !e || e === document.body || e === document.documentElement;
-  if (k < 0) return {k, outside};
-  const panel = [...document.querySelectorAll('.book-panel')].indexOf(e.closest('.book-panel'));
-  const s = getComputedStyle(e);
-  const outline = s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 1
-                  && rgba(s.outlineColor)[3] > 0;
-  const shadow = s.boxShadow !== 'none';
-  return {k, outside, panel, where: where(e), style: style(e), unfocused: window.__inputWalk[k],
-          indicator: (outline || shadow) && style(e) !== window.__inputWalk[k]};
-}"""
-)
-
-WALK_END = (
-    "() => {"
-    + TAB_STOPS
-    + """
-  delete window.__inputWalk;
-  const mark = document.getElementById('input-walk-start');
-  if (mark) mark.remove();
-  document.querySelectorAll('div.animation button[data-act="play"]').forEach(b => {
-    if (b.getAttribute('aria-label') === 'Pause') b.click(); });
-  if (document.activeElement) document.activeElement.blur();
-  window.scrollTo(0, 0);
-  const s = document.getElementById('input-still');
-  if (s) s.remove();
-  return tabStops();
-}"""
-)
-
-
 def _changed(before, after):
     """Whether a control's key or tap changed its picture (the drawing's markup, its lines of
     explanation among it), or, unchanged, the drawing says why this control cannot change it
-    (SAYS_WHY): any lines of explanation are not enough, a scene writes its title on each."""
+    (bookCheck.saysWhy): any lines of explanation are not enough, a scene writes its title on
+    each."""
     return after["shown"] != before["shown"] or (before["explained"] and after["explained"])
 
 
@@ -817,31 +358,25 @@ def _operate(page, k, info, act_on, how):
     before = info["before"]
     act_on("key")
     if info["act"] == "play":  # playing: the frames move on by themselves, and it pauses
-        try:
-            page.wait_for_function(
-                "([k, src]) => {" + JS + "; return picture(controls()[k]).shown !== src; }",
-                arg=[k, before["shown"]],
-                timeout=PLAY_WAIT_MS,
-            )
-        except Exception:  # noqa: BLE001 - a timeout is the finding
-            pass
-        playing = page.evaluate(PICTURE, k)
+        # until its next frame shows (none that does is what is reported below)
+        wait_for(page, "pictureChanged", [k, before["shown"]], PLAY_WAIT_MS)
+        playing = call(page, "picture", k)
         act_on("again")
-        paused = page.evaluate(PICTURE, k)
+        paused = call(page, "picture", k)
         if not (playing["shown"] != before["shown"] and playing["playing"] == "Pause"):
             return f"{info['where']}: {how} did not play the animation"
         if paused["playing"] != "Play":
             return f"{info['where']}: {how} a second time did not pause it"
         return None
-    page.evaluate(NEXT_FRAME)
-    after = page.evaluate(PICTURE, k)
+    call(page, "nextFrame")
+    after = call(page, "picture", k)
     if not _changed(before, after):
         act_on("back")
         thing = "frame" if info["act"] else "picture"
         return f"{info['where']}: {how} changed nothing (its {thing} is the same)"
     if act_on("back"):
-        page.evaluate(NEXT_FRAME)
-        back = page.evaluate(PICTURE, k)
+        call(page, "nextFrame")
+        back = call(page, "picture", k)
         if back["shown"] != before["shown"]:
             return (
                 f"{info['where']}: {how} then its opposite ({info['back']}) did not put the"
@@ -854,7 +389,7 @@ def _operate_twice(page, k, act_on, how):
     """Control k operated ROUNDS times, its state got ready each time (PREPARE): every time
     must change the picture (a control that works once fails). The problem or None."""
     for turn in range(ROUNDS):
-        info = page.evaluate(PREPARE, k)
+        info = call(page, "prepare", k)
         found = _operate(
             page,
             k,
@@ -867,31 +402,19 @@ def _operate_twice(page, k, act_on, how):
     return None
 
 
-FOCUS_BOX = """() => {
-  const r = document.activeElement.getBoundingClientRect();
-  return {control: {x: r.left, y: r.top, width: r.width, height: r.height},
-          view: {width: document.documentElement.clientWidth, height: innerHeight}};
-}"""
-
-
 def focus_seen(page):
     """Why the focused control's focus indicator is not seen, or '': the window within
     FOCUS_NEAR px of the control, focused and not, must differ by FOCUS_CONTRAST on at least
     half the control's perimeter of pixels (an outline of 1 px along two sides). An outline
     too thin, too faint, too far, or clipped away fails, as no style tells."""
-    boxes = page.evaluate(FOCUS_BOX)
+    boxes = call(page, "focusBox")
     clip = _union([boxes["control"]], boxes["view"], FOCUS_NEAR)
     if clip is None:
         return "it is not in the window when focused"
     focused = _shot(page, clip)
-    page.evaluate(
-        "() => { window.__inputFocused = document.activeElement; document.activeElement.blur(); }"
-    )
+    call(page, "blurFocused")
     unfocused = _shot(page, clip)
-    page.evaluate(
-        "() => { window.__inputFocused.focus({preventScroll: true});"
-        " delete window.__inputFocused; }"
-    )
+    call(page, "refocus")
     changed = int((_contrast(focused, unfocused) >= FOCUS_CONTRAST).sum())
     need = round(boxes["control"]["width"] + boxes["control"]["height"])
     if changed < need:
@@ -909,20 +432,20 @@ def tab_walk(page):
     key; the page's Tab stops the same after the walk as before it. Returns (report,
     problems)."""
     unsettled = settle(page)
-    start = page.evaluate(WALK_START)
+    start = call(page, "walkStart")
     n = start["controls"]
     bound = min(start["tabbable"] + 20, MAX_TABS)
     reached, problems, presses, first_press = [], [unsettled] * bool(unsettled), 0, {}
     skip, first_control = None, None
     if not n:  # a page without controls: its first stop only
         page.keyboard.press("Tab")
-        skip = page.evaluate(SKIP_LINK)
+        skip = call(page, "skipLink")
     while n and presses < bound and len(reached) < n:
         page.keyboard.press("Tab")
         presses += 1
         if skip is None:
-            skip = page.evaluate(SKIP_LINK)
-        at = page.evaluate(WALK_AT)
+            skip = call(page, "skipLink")
+        at = call(page, "walkAt")
         if at["outside"] and presses > 1:
             break  # past the end of the page
         if at["k"] < 0 or at["k"] in reached:
@@ -953,7 +476,7 @@ def tab_walk(page):
                 return True
             return False
 
-        key = page.evaluate(PREPARE, k)["key"]
+        key = call(page, "prepare", k)["key"]
         found = _operate_twice(page, k, press, f"its key ({key})")
         if found:
             problems.append(found)
@@ -969,13 +492,10 @@ def tab_walk(page):
                 + (f" at press {at}" if at else " at no press")
                 + f" from the top of the page, past {FIRST_CONTROL_PRESSES}"
             )
-    missing = page.evaluate(
-        "ks => {" + JS + "; return ks.map(k => where(controls()[k])); }",
-        [k for k in range(n) if k not in reached],
-    )
+    missing = call(page, "whereAll", [k for k in range(n) if k not in reached])
     problems += [f"{m}: unreachable by Tab ({presses} presses from the top)" for m in missing]
     problems += declared(page, n, "the Tab walk")
-    after = page.evaluate(WALK_END)
+    after = call(page, "walkEnd")
     if after != start["tabbable"]:
         problems.append(
             f"the page had {start['tabbable']} Tab stops when the walk began and {after} after"
@@ -993,73 +513,28 @@ def tab_walk(page):
 
 
 def check(page, size="1280x900"):
-    """The labels and the Tab walk on a page at the laptop's width: (report, problems)."""
-    labelled, problems = labels(page, size)
+    """The Tab walk (first, on the fresh page) and the labels on a page at the laptop's width:
+    (report, problems)."""
     report, found = tab_walk(page)
-    return {**labelled, **report}, problems + found
+    labelled, problems = labels(page, size)
+    return {**labelled, **report}, found + problems
 
 
 # ------------------------------------------------------------------ touch
-TAP_POINT = (
-    "([k, x, y]) => {"
-    + JS
-    + """
-  const c = controls()[k];
-  c.scrollIntoView({block: 'center', inline: 'nearest'});
-  const r = c.getBoundingClientRect();
-  if (!(r.width > 0 && r.height > 0)) return {why: 'it has no box to tap'};
-  // a slider away from its thumb (x is the fraction of its track), anything else at its centre
-  const px = x === null ? r.left + r.width / 2 : r.left + 8 + x * (r.width - 16);
-  const py = r.top + r.height * y;
-  const hit = document.elementFromPoint(px, py);
-  if (!(hit && (hit === c || c.contains(hit))))
-    return {why: `the tapped point is under another element (${hit ? hit.tagName.toLowerCase()
-            + '.' + String(hit.className).split(' ')[0] : 'none'})`};
-  return {x: px, y: py};
-}"""
-)
-
-
-# the events a tap on control k has delivered to it (TAP_ARM), and whether the one it must
-# deliver (a slider's input, a button's click, a select's focus) has come, or a panel's
-# drawing changed
-TAP_ARM = (
-    "k => {"
-    + JS
-    + """
-  const c = controls()[k];
-  window.__inputGot = [];
-  for (const t of ['click', 'input', 'focus'])
-    c.addEventListener(t, () => window.__inputGot.push(t), {once: true});
-}"""
-)
-TAP_ARRIVED = (
-    "([k, src, want]) => {"
-    + JS
-    + """
-  const c = controls()[k];
-  return window.__inputGot.includes(want) || want === 'focus' && document.activeElement === c
-    || src !== null && picture(c).shown !== src;
-}"""
-)
-
-
 def check_touch(page):
     """Tap every control (the phone's context has touch and no mouse): each must change the
     picture. Returns ({"tapped": count, "controls": count}, problems)."""
-    n, roots = page.evaluate(
-        "() => {" + JS + "; return [controls().length, document.querySelectorAll(ROOTS).length]; }"
-    )
+    n, roots = call(page, "counts")
     problems, tapped = [], 0
 
     def point_for(k, info):
         x = None  # a slider away from its thumb: another point of its track each time
         if info["tag"] == "input" and info["type"] == "range":
             x = 0.15 if info["frac"] > 0.5 else 0.85
-        return page.evaluate(TAP_POINT, [k, x, 0.5])
+        return call(page, "tapPoint", [k, x, 0.5])
 
     for k in range(n):
-        info = page.evaluate(PREPARE, k)
+        info = call(page, "prepare", k)
         point = point_for(k, info)
         if point.get("why"):
             problems.append(f"{info['where']}: cannot be tapped: {point['why']}")
@@ -1079,22 +554,17 @@ def check_touch(page):
                 if info["type"] == "range"
                 else ("focus" if info["tag"] == "select" else "click")
             )
-            page.evaluate(TAP_ARM, k)
+            call(page, "tapArm", k)
             page.touchscreen.tap(at["x"], at["y"])
-            try:  # until the tap's event reaches the control (a panel's: or it draws anew)
-                page.wait_for_function(
-                    TAP_ARRIVED,
-                    arg=[k, None if info["act"] else info["before"]["shown"], want],
-                    timeout=EVENT_WAIT_MS,
-                    polling="raf",
-                )
-            except Exception:  # noqa: BLE001 - it never came: _operate reports the tap
-                pass
-            page.evaluate(NEXT_FRAME)
+            # until the tap's event reaches the control (a panel's: or it draws anew); one
+            # that never comes is no wait's fault: _operate reports the tap
+            source = None if info["act"] else info["before"]["shown"]
+            wait_for(page, "tapArrived", [k, source, want], EVENT_WAIT_MS)
+            call(page, "nextFrame")
             if info["tag"] == "select" and step == "key":
                 # a tap opens the phone's own list of options, which a page cannot reach;
                 # the tap must have focused the select, then the next option is picked
-                control = page.evaluate_handle("k => {" + JS + "; return controls()[k]; }", k)
+                control = page.evaluate_handle("k => bookCheck.control(k)", k)
                 control = control.as_element()
                 if control.evaluate("c => document.activeElement === c"):
                     control.select_option(info["next"])
@@ -1119,28 +589,7 @@ def check_touch(page):
 # (what is added to the clean page, where it is checked, what must be reported).
 
 LABEL_AT = ("labels 1280", "labels 390")
-# COUNT formulas before the panel, left as TeX until a MathJax that starts 1.5 s after the
-# page has loaded typesets them, 0.5 s later, each as a Tab stop
-LATE_MATH = r"""<script>
-const math = document.createElement('p');
-for (let i = 0; i < COUNT; i++) {
-  const m = Object.assign(document.createElement('span'), {className: 'math',
-                                                           textContent: `\\(q_{${i}}\\)`});
-  math.append(m, ' ');
-}
-document.querySelector('.book-panel').before(math);
-addEventListener('load', () => setTimeout(() => {
-  let typeset;
-  window.MathJax = {startup: {promise: new Promise(r => { typeset = r; })}};
-  setTimeout(() => {
-    math.querySelectorAll('.math').forEach((m, i) => {
-      m.innerHTML = `<mjx-container tabindex="0" role="math" aria-label="q ${i}">q${i}`
-                    + '</mjx-container>';
-    });
-    typeset();
-  }, 500);
-}, 1500));
-</script>"""
+LATE_MATH = (SCRIPTS / "late-math.html").read_text()
 EVERY_RUN = ("labels 1280", "labels 390", "tab", "touch")
 SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_test_parts)
     "clean": ("", EVERY_RUN, None),
@@ -1439,12 +888,7 @@ SELF_TESTS = {  # a fourth item names another panel than the 3-RRR's (of _self_t
     ),
 }
 
-SELF_TEST_PAGE = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1"><title>{name}</title>
-</head><body><a class="skip" href="#content">Skip to the content</a><main id="content">
-<h1>{name}</h1><article><p>A page of the self-test, with a
-<a href="#end">link</a> before its panel.</p>{panel}<p>And a player.</p>{player}
-<p id="end">The end.</p></article></main><script>{script}</script>{fault}</body></html>"""
+SELF_TEST_PAGE = (SCRIPTS / "input-page.html").read_text()  # {name}, {panel}, ...
 
 
 def _self_test_parts():
@@ -1506,7 +950,7 @@ def self_test_cases(folder):
         path = Path(folder) / f"{name}.html"
         page_parts = {**parts, "panel": parts[panel[0]] if panel else parts["panel"]}
         del page_parts["scenes"]
-        path.write_text(SELF_TEST_PAGE.format(name=name, fault=fault, **page_parts))
+        path.write_text(fill(SELF_TEST_PAGE, name=name, fault=fault, **page_parts))
         cases += [(name, str(path), run, want) for run in runs]
     return cases
 

@@ -14,7 +14,7 @@ Returns a list of problems; prints one line of what it checked per page with pan
 """
 
 import numpy as np
-from browser_input import SAYS_WHY
+from browser_input import call
 from playwright.sync_api import expect
 
 from lib import lynxmotion, widgets
@@ -24,31 +24,6 @@ SAMPLED_STATES = 4  # random states per panel, besides the first and the control
 EXPLAIN_STATES = 600  # IK states compared with lib's explanation
 ARC_POINTS = 5000  # gripper points whose arcs of pitch are compared with lib's
 TOL = 1e-9
-
-CONTROLS = """root => [...root.querySelectorAll('input, select')].map(c => {
-  const label = c.labels && c.labels[0];
-  const shown = label && label.getClientRects().length > 0 && label.offsetWidth > 0;
-  return {name: c.name, id: c.id, tag: c.tagName.toLowerCase(),
-          min: Number(c.min), max: Number(c.max), step: Number(c.step), value: c.value,
-          n: c.tagName === 'SELECT' ? c.options.length : null,
-          label: label ? label.textContent.trim() : '', shown: !!shown};
-})"""
-
-# set a state, read the drawing; returns the SVG's markup and whether it says why the control
-# of that label cannot change it (browser_input.SAYS_WHY)
-SET_AND_DRAW = (
-    """([root, state, label]) => {"""
-    + SAYS_WHY
-    + """
-  for (const [name, value] of Object.entries(state)) {
-    const c = root.querySelector('[name="' + name + '"]');
-    c.value = String(value);
-    c.dispatchEvent(new Event('input', {bubbles: true}));
-  }
-  const svg = root.querySelector('svg');
-  return {svg: svg.innerHTML, explained: saysWhy(svg, label)};
-}"""
-)
 
 
 def _grid(c):
@@ -60,10 +35,7 @@ def _grid(c):
 
 
 def _select_values(page, root, name):
-    return page.evaluate(
-        "([r, n]) => [...r.querySelector('[name=\"' + n + '\"]').options].map(o => o.value)",
-        [root, name],
-    )
+    return call(page, "selectValues", [root, name])
 
 
 def _labels(page, root, n, kind, controls):
@@ -100,12 +72,12 @@ def _answers(page, root, n, kind, controls):
             for value in dict.fromkeys(ends):
                 k = options.index(value) if value in options else 0
                 other = options[k + 1] if k + 1 < len(options) else options[k - 1]
-                a = page.evaluate(SET_AND_DRAW, [root, {**state, c["name"]: value}, c["label"]])
-                b = page.evaluate(SET_AND_DRAW, [root, {**state, c["name"]: other}, c["label"]])
+                a = call(page, "setAndDraw", [root, {**state, c["name"]: value}, c["label"]])
+                b = call(page, "setAndDraw", [root, {**state, c["name"]: other}, c["label"]])
                 moves += 1
                 if a["svg"] == b["svg"] and not (a["explained"] and b["explained"]):
                     silent.append((c["name"], value, other, state))
-    page.evaluate(SET_AND_DRAW, [root, first, ""])
+    call(page, "setAndDraw", [root, first, ""])
     problems = [
         f"panel {n} ({kind}): moving {name} from {a} to {b} at {state} changed nothing"
         " and the drawing says nothing of why"
@@ -151,16 +123,7 @@ def _ik_states(rng, controls, count):
 def _explanations(page, n, controls, grid):
     """The page's IK explanation against lib's, state by state."""
     states = _ik_states(RNG, controls, EXPLAIN_STATES)
-    got = page.evaluate(
-        """([states, grid]) => states.map(s => {
-          const e = bookPanels.ikExplain([s.x, s.y, s.z], s.pitch * Math.PI / 180);
-          return {reason: e.reason, distance: e.distance, arcs: e.arcs,
-                  nearest: Number.isNaN(e.nearest) ? null : e.nearest, lines: e.lines,
-                  outside: e.sols.map(s => s.outside),
-                  runs: bookPanels.pitchesWithinLimits([s.x, s.y, s.z], grid)};
-        })""",
-        [states, grid],
-    )
+    got = call(page, "ikExplanations", [states, grid])
     problems, worst, reasons = [], 0.0, {}
     for s, js in zip(states, got, strict=True):
         p = [s["x"], s["y"], s["z"]]
@@ -199,9 +162,7 @@ def _arcs(page):
     p = RNG.uniform([-0.35, -0.35, -0.25], [0.35, 0.35, 0.45], (ARC_POINTS, 3))
     p[:50, :2] = 0.0  # on the base axis
     p[50] = [0.0, 0.0, lynxmotion.D1]  # at the shoulder
-    got = page.evaluate(
-        "ps => ps.map(p => bookPanels.pitchArcs(p).map(a => a || [NaN, NaN]))", p.tolist()
-    )
+    got = call(page, "pitchArcs", p.tolist())
     page_arcs = np.array(got, dtype=float)
     lib_arcs = lynxmotion.pitch_arcs(p)
     if not np.array_equal(np.isnan(page_arcs[..., 0]), ~lib_arcs.ok):
@@ -222,7 +183,7 @@ def check(page):
         if root.get_attribute("data-ready") != "true":
             continue  # browser.py reports a panel that never drew itself
         kind = root.get_attribute("data-kind")
-        controls = page.evaluate(CONTROLS, root)
+        controls = call(page, "panelControls", root)
         problems += _labels(page, root, n, kind, controls)
         found, moves = _answers(page, root, n, kind, controls)
         problems += found

@@ -1,5 +1,9 @@
-"""The browser check's runner (tests/browser.py): how many workers it starts, and the random
-panel states each page gets whichever worker checks it."""
+"""The browser check's runner (tests/browser.py): how many workers it starts, the random
+panel states each page gets whichever worker checks it, the Chromium versions it runs with,
+how it fills its pages (tests/browser/*.html), and that every function it calls in a page is
+one its scripts (tests/browser/*.js) define."""
+
+from pathlib import Path
 
 import browser
 import pytest
@@ -54,3 +58,27 @@ def test_a_version_that_is_none_is_refused_naming_it(version):
 def test_a_version_that_is_no_string_is_a_type_error():
     with pytest.raises(TypeError, match="version"):
         browser.supported(150)
+
+
+def test_a_page_is_filled_in_one_pass_and_a_part_is_never_read_for_names():
+    import browser_input
+
+    page = browser_input.fill(
+        "<title>{name}</title>{body}{unknown}", name="a {body}", body="<p>${name}</p>"
+    )
+    assert page == "<title>a {body}</title><p>${name}</p>{unknown}"
+
+
+def test_every_function_the_check_calls_in_the_page_is_defined_in_its_scripts():
+    import re
+
+    import browser_input
+
+    tests = Path(browser.__file__).parent
+    source = "".join(p.read_text() for p in tests.glob("browser*.py"))
+    called = set(re.findall(r'(?:call|wait_for)\([^,()]+(?:\([^()]*\))?, "(\w+)"', source))
+    called |= set(re.findall(r"bookCheck\.(\w+)\(", source))
+    scripts = "".join(p.read_text() for p in browser_input.SCRIPTS.glob("*.js"))
+    defined = set(re.findall(r"^  check\.(\w+) =", scripts, re.M))
+    assert len(called) > 40
+    assert called <= defined, sorted(called - defined)
