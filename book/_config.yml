@@ -81,6 +81,11 @@ sphinx:
     templates_path: ["_templates"]
     html_static_path: ["_static"]
     html_css_files: ["reading.css"]
+    # a display formula that scrolls in its own box becomes a Tab stop (math_scroll.js)
+    html_js_files: ["math_scroll.js"]
+    # copy buttons on code only: every printed output had one too, 32 Tab stops before
+    # chapter 1's first slider
+    copybutton_selector: "div.cell_input div.highlight pre"
     nb_render_markdown_format: myst
     html_context:
       default_mode: light  # an empty mode makes the theme log an error on a first visit
