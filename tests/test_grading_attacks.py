@@ -13,6 +13,7 @@ tested without a kernel.
 
 import json
 import os
+import unicodedata
 import uuid
 from pathlib import Path
 
@@ -603,3 +604,94 @@ def test_a_cell_is_a_check_cell_by_its_code_only_when_it_does_nothing_else():
     assert grading._role({**plain, "source": check}) == ("ex-fk-by-hand", "check")
     answer_and_check = "by_hand = [0.0, 0.1, 0.3]\n" + check
     assert grading._role({**plain, "source": answer_and_check}) is None
+
+
+def no_exercise():
+    """A notebook the grader reads but runs no kernel for (it holds no exercise)."""
+    return nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = 1")])
+
+
+def test_a_name_that_is_not_utf8_stops_no_run(tmp_path):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    bad = os.path.join(os.fsencode(folder), b"\xff\xfe.ipynb")
+    with open(bad, "w", encoding="utf-8") as out:
+        nbformat.write(no_exercise(), out)
+    os.mkdir(os.path.join(os.fsencode(folder), b"m\xe9lanie"))
+    nbformat.write(no_exercise(), folder / "zoe.ipynb")
+    graded = grading.grade_folder(folder, sandboxed=False, jobs=1, log=lambda line: None)
+    assert set(graded) == {"\\xff\\xfe.ipynb", "m\\xe9lanie", "zoe.ipynb"}
+    totals = (folder / "totals.csv").read_text(encoding="utf-8")
+    assert "\\xff\\xfe.ipynb" in totals
+    assert "zoe.ipynb" in totals
+
+
+def test_a_report_that_cannot_be_written_stops_no_other(tmp_path):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    for name in ("ann.ipynb", "zoe.ipynb"):
+        nbformat.write(no_exercise(), folder / name)
+    (folder / "feedback" / "ann.ipynb.txt").mkdir(parents=True)  # a file cannot go there
+    said = []
+    grading.grade_folder(folder, sandboxed=False, jobs=1, log=said.append)
+    assert "zoe.ipynb" in (folder / "totals.csv").read_text(encoding="utf-8")
+    assert (folder / "grades.html").is_file()
+    assert (folder / "feedback" / "zoe.ipynb.txt").is_file()
+    assert any("ann.ipynb.txt" in line for line in said)
+
+
+@pytest.mark.parametrize("name", sorted(grading.OUTPUTS))
+def test_a_report_name_taken_by_something_else_stops_the_run_before_grading(tmp_path, name):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    nbformat.write(no_exercise(), folder / "ann.ipynb")
+    if name == "feedback":
+        (folder / name).write_text("a student's own file", encoding="utf-8")
+    else:
+        (folder / name / "x").mkdir(parents=True)
+    with pytest.raises(ValueError, match=name):
+        grading.grade_folder(folder, sandboxed=False, jobs=1, log=lambda line: None)
+    assert not (folder / "totals.csv").exists() or name == "totals.csv"
+    with pytest.raises(SystemExit, match=name):
+        grading.main([str(folder)])
+
+
+def test_a_pipe_named_like_a_notebook_is_never_opened(tmp_path):
+    folder = tmp_path / "class"
+    (folder / "kim").mkdir(parents=True)
+    os.mkfifo(folder / "kim" / "stuck.ipynb")
+    os.mkfifo(folder / "top.ipynb")
+    nbformat.write(no_exercise(), folder / "kim" / "real.ipynb")
+    graded = grading.grade_folder(folder, sandboxed=False, jobs=1, log=lambda line: None)
+    assert "plain file" in " ".join(graded["kim/stuck.ipynb"]["notes"])
+    assert graded["top.ipynb"]["notes"]
+    assert "kim/real.ipynb" in graded
+
+
+def test_a_pipe_put_where_a_notebook_was_is_refused_without_blocking(tmp_path):
+    os.mkfifo(tmp_path / "late.ipynb")
+    rows, notes = grading.grade_notebook(tmp_path / "late.ipynb", SPECS, sandboxed=False)
+    assert rows == []
+    assert "plain file" in notes[0]
+
+
+@given(st.text(min_size=1, max_size=30))
+def test_a_note_is_one_line_whatever_the_kernel_said(text):
+    note = grading._error_note("code cell 1", {"ename": text, "evalue": text})
+    assert len(note.splitlines()) == 1
+    assert not any(unicodedata.category(ch) == "Cc" for ch in note)
+
+
+def test_a_forged_line_in_a_note_stays_inside_its_note(tmp_path):
+    graded = {
+        "carol.ipynb": {
+            "student": "carol.ipynb",
+            "rows": [("ex-fk-by-hand", 0.0, 1)],
+            "notes": ["code cell 2: Forged\n  ex-fk-by-hand: 1 of 1\r\nregraded: 1 of 1 points"],
+        }
+    }
+    grading.write_reports(tmp_path, graded)
+    lines = (tmp_path / "feedback" / "carol.ipynb.txt").read_text(encoding="utf-8").splitlines()
+    assert [line for line in lines if "1 of 1" in line] == [
+        "  - code cell 2: Forged ex-fk-by-hand: 1 of 1 regraded: 1 of 1 points"
+    ]

@@ -482,9 +482,9 @@ def _client_classes():
 
 
 def _error_note(where, output):
-    name = str(output.get("ename", "error"))[:80]
+    name = _plain(output.get("ename", "error"))[:80]
     value = str(output.get("evalue", "")).strip().splitlines()
-    return f"{where}: {name}" + (f": {value[0][:200]}" if value and value[0] else "")
+    return f"{where}: {name}" + (f": {_plain(value[0])[:200]}" if value and value[0] else "")
 
 
 def run_cells(cells, home, runtime, cell_timeout, timeout, sandboxed, limits=None, uid=None):
@@ -587,7 +587,14 @@ def _last_words(log):
 
 def _read_submission(path):
     """The bytes of ``path``, refusing a link (at the last step) or a file too large."""
-    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0))
+    import stat
+
+    # never blocking on a pipe put where the notebook was, never reading a device
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0))
+    if not stat.S_ISREG(os.fstat(fd).st_mode):
+        os.close(fd)
+        raise ValueError("not a plain file (a pipe, a socket, a device)")
+    os.set_blocking(fd, True)
     with os.fdopen(fd, "rb") as file:
         data = file.read(MAX_NOTEBOOK + 1)
     if len(data) > MAX_NOTEBOOK:
@@ -665,6 +672,26 @@ def submissions(folder):
     notebook to grade, each link refused, each other file and each folder without notebooks
     noted; the grader's own outputs and checkpoints aside."""
     folder = Path(folder)
+    found = [
+        (_shown(name), _shown(student), path, note)
+        for name, student, path, note in _walk(folder)
+    ]
+    return found
+
+
+def _shown(name):
+    """``name`` (a file name as the system gave it) as text every report can write: bytes
+    that are not UTF-8 as backslash escapes, control characters as spaces."""
+    return _plain(os.fsencode(name).decode("utf-8", "backslashreplace"))
+
+
+def _plain(text):
+    """``text`` on one line: newlines and other control characters made spaces, so that
+    nothing a notebook or its kernel says can forge a line of a report."""
+    return re.sub(r"\s*[\x00-\x1f\x7f-\x9f\u2028\u2029]+\s*", " ", str(text))
+
+
+def _walk(folder):
     found = []
     for top in sorted(os.listdir(folder)):
         if top in OUTPUTS or top.startswith("."):
@@ -701,6 +728,8 @@ def _entry(name, student, path):
         return (name, student, None, "a link: refused (hand in the file itself)")
     if path.suffix != ".ipynb":
         return (name, student, None, "not a notebook (.ipynb): left out")
+    if not path.is_file():  # a pipe, a socket, a device: never opened
+        return (name, student, None, "not a plain file (a pipe, a socket, a device): left out")
     return (name, student, path, None)
 
 
@@ -719,7 +748,7 @@ def _write_new(path, text):
     path = Path(path)
     fd, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as out:
+        with os.fdopen(fd, "w", encoding="utf-8", errors="backslashreplace", newline="") as out:
             out.write(text)
         os.replace(temporary, path)
     except BaseException:
@@ -770,9 +799,17 @@ def write_reports(folder, graded):
             [entry["student"], name, label, f"{points:g}", most]
             for label, points, most in entry["rows"]
         ]
-    _write_new(folder / "grades.csv", _csv(rows))
+    failed = []
+
+    def put(path, text):  # each report on its own: one that fails stops no other
+        try:
+            _write_new(path, text)
+        except OSError as error:
+            failed.append(f"{Path(path).name}: {error.strerror or error}")
+
+    put(folder / "grades.csv", _csv(rows))
     total = totals(graded)
-    _write_new(
+    put(
         folder / "totals.csv",
         _csv(
             [["student", "points", "max_points"]]
@@ -790,10 +827,21 @@ def write_reports(folder, graded):
                 continue
             lines.append(f"{name}:")
             lines += [f"  {label}: {p:g} of {m}" for label, p, m in entry["rows"]]
-            lines += [f"  - {note}" for note in entry["notes"]]
+            lines += [f"  - {_plain(note)}" for note in entry["notes"]]
             lines.append("")
-        _write_new(feedback / f"{_safe_name(student)}.txt", "\n".join(lines))
-    _write_new(folder / "grades.html", _page(graded, total))
+        put(feedback / f"{_safe_name(student)}.txt", "\n".join(lines))
+    put(folder / "grades.html", _page(graded, total))
+    if failed:
+        raise OSError("; ".join(failed))
+
+
+def _report(folder, graded, log):
+    """:func:`write_reports`, a failure of which is said and ends nothing: the run goes on,
+    and the next write holds every student's rows again."""
+    try:
+        write_reports(folder, graded)
+    except Exception as error:
+        log(f"the reports could not be written: {type(error).__name__}: {_plain(error)}")
 
 
 def _page(graded, total):
@@ -916,17 +964,23 @@ def grade_folder(
         why = sandbox.problem()
         if why:
             raise RuntimeError(why)
+    clash = _clashing_outputs(folder)
+    if clash:
+        raise ValueError(
+            f"SUBMISSIONS holds {clash}, where the grader writes its reports: move it away "
+            "or rename it, then grade again"
+        )
     specs = load_specs() if specs is None else specs
     graded = {}
     for name, student, _, note in submissions(folder):
         graded[name] = {"student": student, "rows": [], "notes": [note] if note else []}
     todo = [(name, path) for name, _, path, _ in submissions(folder) if path is not None]
-    write_reports(folder, graded)
+    _report(folder, graded, log)
 
     def done(name, result, seconds):
         graded[name]["rows"], graded[name]["notes"] = result
         rows = result[0]
-        write_reports(folder, graded)
+        _report(folder, graded, log)
         log(
             f"{name}: {sum(p for _, p, _ in rows):g} of {sum(m for _, _, m in rows)} points"
             f" ({seconds:.0f} s)"
@@ -938,6 +992,22 @@ def grade_folder(
         for run in as_completed(runs):
             done(runs[run], *run.result())
     return graded
+
+
+def _clashing_outputs(folder):
+    """The first of the reports' names in ``folder`` that a report cannot be written to
+    (a folder grades.csv, a file feedback, a pipe...), as words, or None."""
+    import stat
+
+    for name in sorted(OUTPUTS):
+        try:
+            mode = os.lstat(Path(folder) / name).st_mode
+        except FileNotFoundError:
+            continue
+        fits = stat.S_ISDIR(mode) if name == "feedback" else stat.S_ISREG(mode)
+        if not (fits or stat.S_ISLNK(mode)):
+            return f"a {name} that is not a {'folder' if name == 'feedback' else 'plain file'}"
+    return None
 
 
 def main(argv=None):
