@@ -13,6 +13,7 @@ tested without a kernel.
 
 import json
 import os
+import re
 import unicodedata
 import uuid
 from pathlib import Path
@@ -530,11 +531,45 @@ def test_what_is_no_notebook_is_refused_with_a_reason(data):
         grading.read_cells(data)
 
 
-@given(st.text(max_size=20))
+FORMULA = ("=", "+", "-", "@", "\t", "\r", "\n")
+
+
+def starts_a_formula(part):
+    start = unicodedata.normalize("NFKC", part.lstrip()[:1])
+    return start.startswith(FORMULA) or (start != "" and not start.isprintable())
+
+
+def is_number(text):
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return text.strip() == text and text.lower().lstrip("+-") not in ("nan", "inf", "infinity")
+
+
+TRICKY = st.text(alphabet=st.sampled_from("=+-@;,| \t\r\nab1.'\uff1d\uff0b\ufe66"), max_size=20)
+
+
+@given(st.one_of(st.text(max_size=20), TRICKY))
 def test_a_csv_cell_never_starts_a_formula(text):
     cell = grading._cell(text)
-    assert not cell.startswith(("=", "+", "-", "@", "\t", "\r", "\n"))
-    assert cell.removeprefix("'") == text or cell == text
+    assert cell.replace("'", "") == text.replace("'", "")
+    parts = [cell] if is_number(cell) else re.split(r"[;,|]", cell)
+    assert not any(starts_a_formula(part) for part in parts) or is_number(cell)
+
+
+@pytest.mark.parametrize(
+    "text", ['x;=HYPERLINK("http://evil","click").ipynb', "\uff1d1+1", "a, +1", " =1", "b|@x"]
+)
+def test_a_formula_after_a_separator_or_in_full_width_is_neutralised(text):
+    cell = grading._cell(text)
+    assert cell != text
+    assert not any(starts_a_formula(part) for part in re.split(r"[;,|]", cell))
+
+
+@pytest.mark.parametrize("value", [0, 3, 0.5, "0.67", "-1", "12"])
+def test_a_number_stays_a_number_in_the_csv(value):
+    assert grading._cell(value) == str(value)
 
 
 def test_without_a_sandbox_grading_refuses_and_says_how(tmp_path, monkeypatch, capsys):

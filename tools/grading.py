@@ -39,6 +39,7 @@ import sys
 import tempfile
 import time
 import types
+import unicodedata
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
@@ -734,12 +735,23 @@ def _entry(name, student, path):
 
 
 _FORMULA = ("=", "+", "-", "@", "\t", "\r", "\n")
+_NUMBER = re.compile(r"[+-]?\d+(\.\d*)?([eE][+-]?\d+)?")
 
 
 def _cell(value):
-    """A CSV cell a spreadsheet reads as text, never as a formula."""
+    """A CSV cell a spreadsheet reads as text, never as a formula: a text that starts with a
+    formula character, its full-width form or a control character gets a quote in front, and
+    so does each part of it after a ';', ',' or '|' (a spreadsheet may split there); numbers
+    stay numbers."""
     text = str(value)
-    return "'" + text if text.startswith(_FORMULA) else text
+    if isinstance(value, (int, float)) or _NUMBER.fullmatch(text):
+        return text
+    parts = re.split(r"([;,|])", text)  # the parts, with the separators between them
+    for k in range(0, len(parts), 2):
+        start = unicodedata.normalize("NFKC", parts[k].lstrip()[:1])
+        if start.startswith(_FORMULA) or (start and not start.isprintable()):
+            parts[k] = "'" + parts[k]
+    return "".join(parts)
 
 
 def _write_new(path, text):
