@@ -730,3 +730,28 @@ def test_a_forged_line_in_a_note_stays_inside_its_note(tmp_path):
     assert [line for line in lines if "1 of 1" in line] == [
         "  - code cell 2: Forged ex-fk-by-hand: 1 of 1 regraded: 1 of 1 points"
     ]
+
+
+@pytest.mark.parametrize(
+    ("label", "answer"),
+    [
+        ("ex-fk-by-hand", "by_hand = np.zeros((0, 3))"),
+        ("ex-fk-by-hand", "by_hand = np.zeros((2, 3)) + [0.0, 0.1, 0.3]"),
+        ("ex-fk-by-hand", "by_hand = np.zeros((0,))"),
+        ("ex-leg-by-hand", "PP_1 = np.zeros((0, 2))\ne_1 = c_1 = d_1 = 0.0"),
+    ],
+)
+def test_an_array_of_the_wrong_shape_passes_no_test_of_its_name(label, answer, monkeypatch):
+    namespace = {}
+    exec("import numpy as np\n" + answer, namespace)
+    spec = SPECS[label]
+    tests = spec["tests"] + spec["hidden"]
+    name = answer.split(" ", 1)[0]
+    passed = [
+        what
+        for (what, expression, _), (ok, _) in zip(
+            tests, grading.exercises.evaluate(namespace, spec["names"], tests), strict=True
+        )
+        if ok and name in expression
+    ]
+    assert passed == []

@@ -30,11 +30,11 @@ ex-fk-by-hand:
        "np.shape(by_hand) == (3,) and bool(np.isfinite(by_hand).all())",
        "write the point as an array of three numbers, x, y and z in metres"]
     - ["by_hand is within the arm's reach of the shoulder",
-       "bool(np.linalg.norm(np.subtract(by_hand, (0, 0, lynxmotion.D1))) <= lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5 + 1e-12)",
+       "np.shape(by_hand) == (3,) and bool(np.linalg.norm(np.subtract(by_hand, (0, 0, lynxmotion.D1))) <= lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5 + 1e-12)",
        "no point of the arm is farther from the shoulder than a3 + a4 + d5"]
   hidden:
     - ["by_hand is the gripper point",
-       "bool(np.allclose(by_hand, [0.0, 0.1, 0.3], atol=1e-9))",
+       "np.shape(by_hand) == (3,) and bool(np.allclose(by_hand, [0.0, 0.1, 0.3], atol=1e-9))",
        "the elbow straight above the shoulder, the forearm along +y, the gripper up"]
 
 ex-pitch-roll:
@@ -308,14 +308,14 @@ ex-leg-by-hand:
   tests:
     - ["PP_1 is a point", "np.shape(PP_1) == (2,)", "two coordinates in mm"]
     - ["e_1 is the distance of PP_1 from PB_1",
-       "abs(float(e_1) - np.linalg.norm(np.subtract(PP_1, parallel.Planar3RRR().base[0]))) < 1e-9",
+       "np.shape(PP_1) == (2,) and abs(float(e_1) - np.linalg.norm(np.subtract(PP_1, parallel.Planar3RRR().base[0]))) < 1e-9",
        "e_1 = |PP_1 - PB_1|"]
     - ["c_1 + d_1 and c_1 - d_1 are robot.ik's two angles",
        "bool(np.allclose(np.sort([float(c_1) + float(d_1), float(c_1) - float(d_1)]), np.sort(parallel.Planar3RRR().ik([300.0, 150.0, np.radians(10)]).theta[0]), atol=1e-9))",
        "phi_1 = alpha + 30 degrees; cos d_1 = (S^2 + e_1^2 - L^2) / (2 S e_1)"]
   hidden:
     - ["PP_1 is the platform joint of leg A",
-       "bool(np.allclose(PP_1, np.array([300.0, 150.0]) - 130.0 * np.array([np.cos(np.radians(40)), np.sin(np.radians(40))]), atol=1e-9))",
+       "np.shape(PP_1) == (2,) and bool(np.allclose(PP_1, np.array([300.0, 150.0]) - 130.0 * np.array([np.cos(np.radians(40)), np.sin(np.radians(40))]), atol=1e-9))",
        "r = 130 mm at 40 degrees"]
     - ["d_1 is the law of cosines' angle", "0 < float(d_1) < np.pi",
        "arccos"]
