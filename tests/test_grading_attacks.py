@@ -739,6 +739,7 @@ def test_a_forged_line_in_a_note_stays_inside_its_note(tmp_path):
         ("ex-fk-by-hand", "by_hand = np.zeros((2, 3)) + [0.0, 0.1, 0.3]"),
         ("ex-fk-by-hand", "by_hand = np.zeros((0,))"),
         ("ex-leg-by-hand", "PP_1 = np.zeros((0, 2))\ne_1 = c_1 = d_1 = 0.0"),
+        ("ex-pitch-roll", "q_a = q_b = q_c = np.zeros((0, 5))"),
     ],
 )
 def test_an_array_of_the_wrong_shape_passes_no_test_of_its_name(label, answer, monkeypatch):
@@ -747,6 +748,7 @@ def test_an_array_of_the_wrong_shape_passes_no_test_of_its_name(label, answer, m
     spec = SPECS[label]
     tests = spec["tests"] + spec["hidden"]
     name = answer.split(" ", 1)[0]
+    namespace.update({other: np.zeros((0,)) for other in spec["names"] if other not in namespace})
     passed = [
         what
         for (what, expression, _), (ok, _) in zip(
@@ -755,3 +757,19 @@ def test_an_array_of_the_wrong_shape_passes_no_test_of_its_name(label, answer, m
         if ok and name in expression
     ]
     assert passed == []
+
+
+def test_an_empty_robot_passes_no_test_of_its_links():
+    spec = SPECS["ex-standard-dh"]
+    namespace = {"al5b_standard": EmptyRobot(), "pose_error": 0.5}
+    results = grading.exercises.evaluate(namespace, spec["names"], spec["tests"] + spec["hidden"])
+    assert sum(ok for ok, _ in results) == 1  # pose_error >= 0 only
+
+
+class EmptyRobot:
+    """A robot of no links (what an empty table would make)."""
+
+    n = 0
+
+    def __iter__(self):
+        return iter(())

@@ -47,7 +47,7 @@ ex-pitch-roll:
     turned = ...   # largest change of the approach vector z5 between q_a and q_c
   tests:
     - ["q_a, q_b and q_c are arrays of postures of one shape",
-       "np.ndim(q_a) == 2 and np.shape(q_a)[1] == 5 and np.shape(q_b) == np.shape(q_a) == np.shape(q_c)",
+       "np.ndim(q_a) == 2 and np.shape(q_a)[0] > 0 and np.shape(q_a)[1] == 5 and np.shape(q_b) == np.shape(q_a) == np.shape(q_c)",
        "each holds one posture (q1, ..., q5) per row"]
     - ["there are a few thousand postures", "len(q_a) >= 1000",
        "draw at least a thousand postures"]
@@ -86,9 +86,9 @@ ex-standard-dh:
     - ["pose_error is a number of at least 0", "float(pose_error) >= 0",
        "the largest absolute difference of the 4x4 poses"]
   hidden:
-    - ["no joint offsets", "all(link.offset == 0 for link in al5b_standard)",
+    - ["no joint offsets", "al5b_standard.n == 5 and all(link.offset == 0 for link in al5b_standard)",
        "the table has no offsets"]
-    - ["every link is a standard RevoluteDH", "all(not link.mdh and link.isrevolute for link in al5b_standard)",
+    - ["every link is a standard RevoluteDH", "al5b_standard.n == 5 and all(not link.mdh and link.isrevolute for link in al5b_standard)",
        "RevoluteDH, not RevoluteMDH"]
     - ["pose_error is below 1e-12", "float(pose_error) < 1e-12",
        "compare over many postures"]
