@@ -14,6 +14,7 @@ tested without a kernel.
 import json
 import os
 import re
+import types
 import unicodedata
 import uuid
 from pathlib import Path
@@ -773,3 +774,21 @@ class EmptyRobot:
 
     def __iter__(self):
         return iter(())
+
+
+def blend_scores(d_first, qd, qdd):
+    spec = SPECS["ex-blend-acceleration"]
+    namespace = {"d_first": d_first, "triangle": types.SimpleNamespace(qd=qd, qdd=qdd)}
+    tests = spec["tests"] + spec["hidden"]
+    return [ok for ok, _ in grading.exercises.evaluate(namespace, spec["names"], tests)]
+
+
+def test_a_forged_blend_profile_fails_the_hidden_test_and_the_real_one_passes():
+    from lib import trajectory
+
+    d_first = float(np.hypot(0.05, 0.05))
+    forged = blend_scores(d_first, np.array([[0.0]]), np.array([0.1**2 / d_first]))
+    assert not all(forged)
+    real = trajectory.blend_profile(d_first, 0.1, 1.0)
+    assert all(blend_scores(d_first, np.asarray(real.qd), np.asarray(real.qdd)))
+    assert not all(blend_scores(d_first, np.asarray(real.qd)[:-1], np.asarray(real.qdd)[:-1]))

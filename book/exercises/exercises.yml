@@ -247,6 +247,9 @@ ex-blend-acceleration:
     - ["at r = 1 the speed touches u at one instant at most",
        "int(np.isclose(np.asarray(triangle.qd)[:, 0], 0.1).sum()) <= 1 and float(np.max(triangle.qd)) <= 0.1 + 1e-12",
        "a triangle, no cruise"]
+    - ["triangle is trajectory.blend_profile of the first segment",
+       "np.shape(triangle.qd) == np.shape((ref := trajectory.blend_profile(np.hypot(0.05, 0.05), 0.1, 1.0)).qd) and np.shape(triangle.qdd) == np.shape(ref.qdd) and bool(np.allclose(triangle.qd, ref.qd, rtol=1e-9, atol=1e-12 * 0.1) and np.allclose(triangle.qdd, ref.qdd, rtol=1e-9, atol=1e-12 * np.max(np.abs(ref.qdd))))",
+       "u = 0.1 m/s, r = 1, the default samples"]
 
 ex-branch-flip:
   points: 2
