@@ -792,3 +792,26 @@ def test_a_forged_blend_profile_fails_the_hidden_test_and_the_real_one_passes():
     real = trajectory.blend_profile(d_first, 0.1, 1.0)
     assert all(blend_scores(d_first, np.asarray(real.qd), np.asarray(real.qdd)))
     assert not all(blend_scores(d_first, np.asarray(real.qd)[:-1], np.asarray(real.qdd)[:-1]))
+
+
+def test_a_seed_where_tangent_bug_loses_less_fails_the_hidden_test():
+    from lib import bug
+
+    spec = SPECS["ex-tb-longer-than-bug2"]
+    worst = bug.run_experiment(range(1000, 1200), ["TB R=1", "Bug2"], step=0.1)
+    ratio = worst.column("TB R=1") / worst.column("Bug2")
+    order = np.argsort(ratio)
+    tests = spec["tests"] + spec["hidden"]
+    scores = {}
+    for seed in (int(worst.seeds[order[-1]]), int(worst.seeds[order[-2]])):
+        runs = bug.run_planners(bug.random_world(seed), ["TB R=1", "Bug2"], step=0.1)
+        namespace = {
+            "loser": seed,
+            "tb_loser": types.SimpleNamespace(reached=True, length=runs["TB R=1"].length),
+            "bug2_loser": types.SimpleNamespace(reached=True, length=runs["Bug2"].length),
+        }
+        results = grading.exercises.evaluate(namespace, spec["names"], tests)
+        scores[seed] = [ok for ok, _ in results]
+    best, second = scores.values()
+    assert all(best)
+    assert not all(second)
