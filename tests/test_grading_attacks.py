@@ -815,3 +815,56 @@ def test_a_seed_where_tangent_bug_loses_less_fails_the_hidden_test():
     best, second = scores.values()
     assert all(best)
     assert not all(second)
+
+
+HOG = """\
+import threading, time, pathlib
+n = 0
+while n < 1000:
+    try:
+        threading.Thread(target=time.sleep, args=(30,), daemon=True).start()
+        n += 1
+    except RuntimeError:
+        break
+pathlib.Path('hogged').write_text(str(n))
+time.sleep(30)
+"""
+HONEST = """\
+import threading, time
+threads = [threading.Thread(target=time.sleep, args=(0.5,)) for _ in range(8)]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+print('eight threads')
+"""
+
+
+@pytest.mark.skipif(os.geteuid() != 0 or sandbox.problem() is not None, reason="needs root")
+def test_a_thread_hog_leaves_a_sandbox_beside_it_its_own_process_slots(tmp_path):
+    import subprocess
+    import sys
+    import time
+
+    limits = {"processes": 16}
+    places = {}
+    for who in ("hog", "honest"):
+        home, runtime = tmp_path / who / "home", tmp_path / who / "run"
+        home.mkdir(parents=True)
+        runtime.mkdir()
+        uid = sandbox.new_uid()
+        sandbox.give_away(uid, home, runtime)
+        places[who] = sandbox.command([sys.executable, "-c", HOG if who == "hog" else HONEST],
+                                      home, runtime, limits, uid=uid)
+    hog = subprocess.Popen(places["hog"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while not (tmp_path / "hog" / "home" / "hogged").exists():
+            assert time.monotonic() < deadline and hog.poll() is None
+            time.sleep(0.1)
+        assert int((tmp_path / "hog" / "home" / "hogged").read_text()) < 16
+        honest = subprocess.run(places["honest"], capture_output=True, text=True, timeout=60)
+    finally:
+        hog.kill()
+        hog.wait()
+    assert honest.stdout.strip() == "eight threads", honest.stderr
