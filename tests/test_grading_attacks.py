@@ -799,8 +799,9 @@ def test_a_seed_where_tangent_bug_loses_less_fails_the_hidden_test():
 
     spec = SPECS["ex-tb-longer-than-bug2"]
     worst = bug.run_experiment(range(1000, 1200), ["TB R=1", "Bug2"], step=0.1)
-    ratio = worst.column("TB R=1") / worst.column("Bug2")
-    order = np.argsort(ratio)
+    # the chapter's measure: Tangent Bug's length over the shortest path less Bug2's
+    excess = worst.length[:, worst.index("TB R=1")] - worst.length[:, worst.index("Bug2")]
+    order = np.argsort(excess / worst.shortest)
     tests = spec["tests"] + spec["hidden"]
     scores = {}
     for seed in (int(worst.seeds[order[-1]]), int(worst.seeds[order[-2]])):

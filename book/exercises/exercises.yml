@@ -440,8 +440,8 @@ ex-tb-longer-than-bug2:
        "(lambda r: abs(r['TB R=1'].length - tb_loser.length) < 1e-9 and abs(r['Bug2'].length - bug2_loser.length) < 1e-9)(bug.run_planners(bug.random_world(int(loser)), ['TB R=1', 'Bug2'], step=0.1))",
        "run both on bug.random_world(loser) with step=0.1"]
     - ["loser is the seed of the chapter's worlds where Tangent Bug (R = 1) loses most to Bug2",
-       "int(loser) == int(bug.run_experiment(range(1000, 1200), ['TB R=1', 'Bug2'], step=0.1).worst('TB R=1', than='Bug2', k=1)[0])",
-       "the largest ratio of the two lengths over the chapter's 200 worlds"]
+       "int(loser) == int(bug.run_experiment(range(1000, 1200), ['TB R=1', 'Bug2'], step=0.1, workers=1).worst('TB R=1', than='Bug2', k=1)[0])",
+       "the largest excess of its ratio to the shortest path over Bug2's, in the chapter's 200 worlds"]
 
 ex-range-study:
   points: 3
