@@ -13,6 +13,9 @@ tested without a kernel.
 
 import json
 import os
+import re
+import types
+import unicodedata
 import uuid
 from pathlib import Path
 
@@ -534,11 +537,45 @@ def test_what_is_no_notebook_is_refused_with_a_reason(data):
         grading.read_cells(data)
 
 
-@given(st.text(max_size=20))
+FORMULA = ("=", "+", "-", "@", "\t", "\r", "\n")
+
+
+def starts_a_formula(part):
+    start = unicodedata.normalize("NFKC", part.lstrip()[:1])
+    return start.startswith(FORMULA) or (start != "" and not start.isprintable())
+
+
+def is_number(text):
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return text.strip() == text and text.lower().lstrip("+-") not in ("nan", "inf", "infinity")
+
+
+TRICKY = st.text(alphabet=st.sampled_from("=+-@;,| \t\r\nab1.'\uff1d\uff0b\ufe66"), max_size=20)
+
+
+@given(st.one_of(st.text(max_size=20), TRICKY))
 def test_a_csv_cell_never_starts_a_formula(text):
     cell = grading._cell(text)
-    assert not cell.startswith(("=", "+", "-", "@", "\t", "\r", "\n"))
-    assert cell.removeprefix("'") == text or cell == text
+    assert cell.replace("'", "") == text.replace("'", "")
+    parts = [cell] if is_number(cell) else re.split(r"[;,|]", cell)
+    assert not any(starts_a_formula(part) for part in parts) or is_number(cell)
+
+
+@pytest.mark.parametrize(
+    "text", ['x;=HYPERLINK("http://evil","click").ipynb', "\uff1d1+1", "a, +1", " =1", "b|@x"]
+)
+def test_a_formula_after_a_separator_or_in_full_width_is_neutralised(text):
+    cell = grading._cell(text)
+    assert cell != text
+    assert not any(starts_a_formula(part) for part in re.split(r"[;,|]", cell))
+
+
+@pytest.mark.parametrize("value", [0, 3, 0.5, "0.67", "-1", "12"])
+def test_a_number_stays_a_number_in_the_csv(value):
+    assert grading._cell(value) == str(value)
 
 
 def test_without_a_sandbox_grading_refuses_and_says_how(tmp_path, monkeypatch, capsys):
@@ -608,3 +645,232 @@ def test_a_cell_is_a_check_cell_by_its_code_only_when_it_does_nothing_else():
     assert grading._role({**plain, "source": check}) == ("ex-fk-by-hand", "check")
     answer_and_check = "by_hand = [0.0, 0.1, 0.3]\n" + check
     assert grading._role({**plain, "source": answer_and_check}) is None
+
+
+def no_exercise():
+    """A notebook the grader reads but runs no kernel for (it holds no exercise)."""
+    return nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = 1")])
+
+
+def test_a_name_that_is_not_utf8_stops_no_run(tmp_path):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    bad = os.path.join(os.fsencode(folder), b"\xff\xfe.ipynb")
+    with open(bad, "w", encoding="utf-8") as out:
+        nbformat.write(no_exercise(), out)
+    os.mkdir(os.path.join(os.fsencode(folder), b"m\xe9lanie"))
+    nbformat.write(no_exercise(), folder / "zoe.ipynb")
+    graded = grading.grade_folder(folder, sandboxed=False, jobs=1, log=lambda line: None)
+    assert set(graded) == {"\\xff\\xfe.ipynb", "m\\xe9lanie", "zoe.ipynb"}
+    totals = (folder / "totals.csv").read_text(encoding="utf-8")
+    assert "\\xff\\xfe.ipynb" in totals
+    assert "zoe.ipynb" in totals
+
+
+def test_a_report_that_cannot_be_written_stops_no_other(tmp_path):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    for name in ("ann.ipynb", "zoe.ipynb"):
+        nbformat.write(no_exercise(), folder / name)
+    (folder / "feedback" / "ann.ipynb.txt").mkdir(parents=True)  # a file cannot go there
+    said = []
+    grading.grade_folder(folder, sandboxed=False, jobs=1, log=said.append)
+    assert "zoe.ipynb" in (folder / "totals.csv").read_text(encoding="utf-8")
+    assert (folder / "grades.html").is_file()
+    assert (folder / "feedback" / "zoe.ipynb.txt").is_file()
+    assert any("ann.ipynb.txt" in line for line in said)
+
+
+@pytest.mark.parametrize("name", sorted(grading.OUTPUTS))
+def test_a_report_name_taken_by_something_else_stops_the_run_before_grading(tmp_path, name):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    nbformat.write(no_exercise(), folder / "ann.ipynb")
+    if name == "feedback":
+        (folder / name).write_text("a student's own file", encoding="utf-8")
+    else:
+        (folder / name / "x").mkdir(parents=True)
+    with pytest.raises(ValueError, match=name):
+        grading.grade_folder(folder, sandboxed=False, jobs=1, log=lambda line: None)
+    assert not (folder / "totals.csv").exists() or name == "totals.csv"
+    with pytest.raises(SystemExit, match=name):
+        grading.main([str(folder)])
+
+
+def test_a_pipe_named_like_a_notebook_is_never_opened(tmp_path):
+    folder = tmp_path / "class"
+    (folder / "kim").mkdir(parents=True)
+    os.mkfifo(folder / "kim" / "stuck.ipynb")
+    os.mkfifo(folder / "top.ipynb")
+    nbformat.write(no_exercise(), folder / "kim" / "real.ipynb")
+    graded = grading.grade_folder(folder, sandboxed=False, jobs=1, log=lambda line: None)
+    assert "plain file" in " ".join(graded["kim/stuck.ipynb"]["notes"])
+    assert graded["top.ipynb"]["notes"]
+    assert "kim/real.ipynb" in graded
+
+
+def test_a_pipe_put_where_a_notebook_was_is_refused_without_blocking(tmp_path):
+    os.mkfifo(tmp_path / "late.ipynb")
+    rows, notes = grading.grade_notebook(tmp_path / "late.ipynb", SPECS, sandboxed=False)
+    assert rows == []
+    assert "plain file" in notes[0]
+
+
+@given(st.text(min_size=1, max_size=30))
+def test_a_note_is_one_line_whatever_the_kernel_said(text):
+    note = grading._error_note("code cell 1", {"ename": text, "evalue": text})
+    assert len(note.splitlines()) == 1
+    assert not any(unicodedata.category(ch) == "Cc" for ch in note)
+
+
+def test_a_forged_line_in_a_note_stays_inside_its_note(tmp_path):
+    graded = {
+        "carol.ipynb": {
+            "student": "carol.ipynb",
+            "rows": [("ex-fk-by-hand", 0.0, 1)],
+            "notes": ["code cell 2: Forged\n  ex-fk-by-hand: 1 of 1\r\nregraded: 1 of 1 points"],
+        }
+    }
+    grading.write_reports(tmp_path, graded)
+    lines = (tmp_path / "feedback" / "carol.ipynb.txt").read_text(encoding="utf-8").splitlines()
+    assert [line for line in lines if "1 of 1" in line] == [
+        "  - code cell 2: Forged ex-fk-by-hand: 1 of 1 regraded: 1 of 1 points"
+    ]
+
+
+@pytest.mark.parametrize(
+    ("label", "answer"),
+    [
+        ("ex-fk-by-hand", "by_hand = np.zeros((0, 3))"),
+        ("ex-fk-by-hand", "by_hand = np.zeros((2, 3)) + [0.0, 0.1, 0.3]"),
+        ("ex-fk-by-hand", "by_hand = np.zeros((0,))"),
+        ("ex-leg-by-hand", "PP_1 = np.zeros((0, 2))\ne_1 = c_1 = d_1 = 0.0"),
+        ("ex-pitch-roll", "q_a = q_b = q_c = np.zeros((0, 5))"),
+    ],
+)
+def test_an_array_of_the_wrong_shape_passes_no_test_of_its_name(label, answer, monkeypatch):
+    namespace = {}
+    exec("import numpy as np\n" + answer, namespace)
+    spec = SPECS[label]
+    tests = spec["tests"] + spec["hidden"]
+    name = answer.split(" ", 1)[0]
+    namespace.update({other: np.zeros((0,)) for other in spec["names"] if other not in namespace})
+    passed = [
+        what
+        for (what, expression, _), (ok, _) in zip(
+            tests, grading.exercises.evaluate(namespace, spec["names"], tests), strict=True
+        )
+        if ok and name in expression
+    ]
+    assert passed == []
+
+
+def test_an_empty_robot_passes_no_test_of_its_links():
+    spec = SPECS["ex-standard-dh"]
+    namespace = {"al5b_standard": EmptyRobot(), "pose_error": 0.5}
+    results = grading.exercises.evaluate(namespace, spec["names"], spec["tests"] + spec["hidden"])
+    assert sum(ok for ok, _ in results) == 1  # pose_error >= 0 only
+
+
+class EmptyRobot:
+    """A robot of no links (what an empty table would make)."""
+
+    n = 0
+
+    def __iter__(self):
+        return iter(())
+
+
+def blend_scores(d_first, qd, qdd):
+    spec = SPECS["ex-blend-acceleration"]
+    namespace = {"d_first": d_first, "triangle": types.SimpleNamespace(qd=qd, qdd=qdd)}
+    tests = spec["tests"] + spec["hidden"]
+    return [ok for ok, _ in grading.exercises.evaluate(namespace, spec["names"], tests)]
+
+
+def test_a_forged_blend_profile_fails_the_hidden_test_and_the_real_one_passes():
+    from lib import trajectory
+
+    d_first = float(np.hypot(0.05, 0.05))
+    forged = blend_scores(d_first, np.array([[0.0]]), np.array([0.1**2 / d_first]))
+    assert not all(forged)
+    real = trajectory.blend_profile(d_first, 0.1, 1.0)
+    assert all(blend_scores(d_first, np.asarray(real.qd), np.asarray(real.qdd)))
+    assert not all(blend_scores(d_first, np.asarray(real.qd)[:-1], np.asarray(real.qdd)[:-1]))
+
+
+def test_a_seed_where_tangent_bug_loses_less_fails_the_hidden_test():
+    from lib import bug
+
+    spec = SPECS["ex-tb-longer-than-bug2"]
+    worst = bug.run_experiment(range(1000, 1200), ["TB R=1", "Bug2"], step=0.1)
+    # the chapter's measure: Tangent Bug's length over the shortest path less Bug2's
+    excess = worst.length[:, worst.index("TB R=1")] - worst.length[:, worst.index("Bug2")]
+    order = np.argsort(excess / worst.shortest)
+    tests = spec["tests"] + spec["hidden"]
+    scores = {}
+    for seed in (int(worst.seeds[order[-1]]), int(worst.seeds[order[-2]])):
+        runs = bug.run_planners(bug.random_world(seed), ["TB R=1", "Bug2"], step=0.1)
+        namespace = {
+            "loser": seed,
+            "tb_loser": types.SimpleNamespace(reached=True, length=runs["TB R=1"].length),
+            "bug2_loser": types.SimpleNamespace(reached=True, length=runs["Bug2"].length),
+        }
+        results = grading.exercises.evaluate(namespace, spec["names"], tests)
+        scores[seed] = [ok for ok, _ in results]
+    best, second = scores.values()
+    assert all(best)
+    assert not all(second)
+
+
+HOG = """\
+import threading, time, pathlib
+n = 0
+while n < 1000:
+    try:
+        threading.Thread(target=time.sleep, args=(30,), daemon=True).start()
+        n += 1
+    except RuntimeError:
+        break
+pathlib.Path('hogged').write_text(str(n))
+time.sleep(30)
+"""
+HONEST = """\
+import threading, time
+threads = [threading.Thread(target=time.sleep, args=(0.5,)) for _ in range(8)]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+print('eight threads')
+"""
+
+
+@pytest.mark.skipif(os.geteuid() != 0 or sandbox.problem() is not None, reason="needs root")
+def test_a_thread_hog_leaves_a_sandbox_beside_it_its_own_process_slots(tmp_path):
+    import subprocess
+    import sys
+    import time
+
+    limits = {"processes": 16}
+    places = {}
+    for who in ("hog", "honest"):
+        home, runtime = tmp_path / who / "home", tmp_path / who / "run"
+        home.mkdir(parents=True)
+        runtime.mkdir()
+        uid = sandbox.new_uid()
+        sandbox.give_away(uid, home, runtime)
+        places[who] = sandbox.command([sys.executable, "-c", HOG if who == "hog" else HONEST],
+                                      home, runtime, limits, uid=uid)
+    hog = subprocess.Popen(places["hog"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while not (tmp_path / "hog" / "home" / "hogged").exists():
+            assert time.monotonic() < deadline and hog.poll() is None
+            time.sleep(0.1)
+        assert int((tmp_path / "hog" / "home" / "hogged").read_text()) < 16
+        honest = subprocess.run(places["honest"], capture_output=True, text=True, timeout=60)
+    finally:
+        hog.kill()
+        hog.wait()
+    assert honest.stdout.strip() == "eight threads", honest.stderr

@@ -30,11 +30,11 @@ ex-fk-by-hand:
        "np.shape(by_hand) == (3,) and bool(np.isfinite(by_hand).all())",
        "write the point as an array of three numbers, x, y and z in metres"]
     - ["by_hand is within the arm's reach of the shoulder",
-       "bool(np.linalg.norm(np.subtract(by_hand, (0, 0, lynxmotion.D1))) <= lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5 + 1e-12)",
+       "np.shape(by_hand) == (3,) and bool(np.linalg.norm(np.subtract(by_hand, (0, 0, lynxmotion.D1))) <= lynxmotion.A3 + lynxmotion.A4 + lynxmotion.D5 + 1e-12)",
        "no point of the arm is farther from the shoulder than a3 + a4 + d5"]
   hidden:
     - ["by_hand is the gripper point",
-       "bool(np.allclose(by_hand, [0.0, 0.1, 0.3], atol=1e-9))",
+       "np.shape(by_hand) == (3,) and bool(np.allclose(by_hand, [0.0, 0.1, 0.3], atol=1e-9))",
        "the elbow straight above the shoulder, the forearm along +y, the gripper up"]
 
 ex-pitch-roll:
@@ -47,7 +47,7 @@ ex-pitch-roll:
     turned = ...   # largest change of the approach vector z5 between q_a and q_c
   tests:
     - ["q_a, q_b and q_c are arrays of postures of one shape",
-       "np.ndim(q_a) == 2 and np.shape(q_a)[1] == 5 and np.shape(q_b) == np.shape(q_a) == np.shape(q_c)",
+       "np.ndim(q_a) == 2 and np.shape(q_a)[0] > 0 and np.shape(q_a)[1] == 5 and np.shape(q_b) == np.shape(q_a) == np.shape(q_c)",
        "each holds one posture (q1, ..., q5) per row"]
     - ["there are a few thousand postures", "len(q_a) >= 1000",
        "draw at least a thousand postures"]
@@ -86,9 +86,9 @@ ex-standard-dh:
     - ["pose_error is a number of at least 0", "float(pose_error) >= 0",
        "the largest absolute difference of the 4x4 poses"]
   hidden:
-    - ["no joint offsets", "all(link.offset == 0 for link in al5b_standard)",
+    - ["no joint offsets", "al5b_standard.n == 5 and all(link.offset == 0 for link in al5b_standard)",
        "the table has no offsets"]
-    - ["every link is a standard RevoluteDH", "all(not link.mdh and link.isrevolute for link in al5b_standard)",
+    - ["every link is a standard RevoluteDH", "al5b_standard.n == 5 and all(not link.mdh and link.isrevolute for link in al5b_standard)",
        "RevoluteDH, not RevoluteMDH"]
     - ["pose_error is below 1e-12", "float(pose_error) < 1e-12",
        "compare over many postures"]
@@ -247,6 +247,9 @@ ex-blend-acceleration:
     - ["at r = 1 the speed touches u at one instant at most",
        "int(np.isclose(np.asarray(triangle.qd)[:, 0], 0.1).sum()) <= 1 and float(np.max(triangle.qd)) <= 0.1 + 1e-12",
        "a triangle, no cruise"]
+    - ["triangle is trajectory.blend_profile of the first segment",
+       "np.shape(triangle.qd) == np.shape((ref := trajectory.blend_profile(np.hypot(0.05, 0.05), 0.1, 1.0)).qd) and np.shape(triangle.qdd) == np.shape(ref.qdd) and bool(np.allclose(triangle.qd, ref.qd, rtol=1e-9, atol=1e-12 * 0.1) and np.allclose(triangle.qdd, ref.qdd, rtol=1e-9, atol=1e-12 * np.max(np.abs(ref.qdd))))",
+       "u = 0.1 m/s, r = 1, the default samples"]
 
 ex-branch-flip:
   points: 2
@@ -309,14 +312,14 @@ ex-leg-by-hand:
   tests:
     - ["PP_1 is a point", "np.shape(PP_1) == (2,)", "two coordinates in mm"]
     - ["e_1 is the distance of PP_1 from PB_1",
-       "abs(float(e_1) - np.linalg.norm(np.subtract(PP_1, parallel.Planar3RRR().base[0]))) < 1e-9",
+       "np.shape(PP_1) == (2,) and abs(float(e_1) - np.linalg.norm(np.subtract(PP_1, parallel.Planar3RRR().base[0]))) < 1e-9",
        "e_1 = |PP_1 - PB_1|"]
     - ["c_1 + d_1 and c_1 - d_1 are robot.ik's two angles",
        "bool(np.allclose(np.sort([float(c_1) + float(d_1), float(c_1) - float(d_1)]), np.sort(parallel.Planar3RRR().ik([300.0, 150.0, np.radians(10)]).theta[0]), atol=1e-9))",
        "phi_1 = alpha + 30 degrees; cos d_1 = (S^2 + e_1^2 - L^2) / (2 S e_1)"]
   hidden:
     - ["PP_1 is the platform joint of leg A",
-       "bool(np.allclose(PP_1, np.array([300.0, 150.0]) - 130.0 * np.array([np.cos(np.radians(40)), np.sin(np.radians(40))]), atol=1e-9))",
+       "np.shape(PP_1) == (2,) and bool(np.allclose(PP_1, np.array([300.0, 150.0]) - 130.0 * np.array([np.cos(np.radians(40)), np.sin(np.radians(40))]), atol=1e-9))",
        "r = 130 mm at 40 degrees"]
     - ["d_1 is the law of cosines' angle", "0 < float(d_1) < np.pi",
        "arccos"]
@@ -437,6 +440,9 @@ ex-tb-longer-than-bug2:
     - ["the runs are those of seed loser",
        "(lambda r: abs(r['TB R=1'].length - tb_loser.length) < 1e-9 and abs(r['Bug2'].length - bug2_loser.length) < 1e-9)(bug.run_planners(bug.random_world(int(loser)), ['TB R=1', 'Bug2'], step=0.1))",
        "run both on bug.random_world(loser) with step=0.1"]
+    - ["loser is the seed of the chapter's worlds where Tangent Bug (R = 1) loses most to Bug2",
+       "int(loser) == int(bug.run_experiment(range(1000, 1200), ['TB R=1', 'Bug2'], step=0.1, workers=1).worst('TB R=1', than='Bug2', k=1)[0])",
+       "the largest excess of its ratio to the shortest path over Bug2's, in the chapter's 200 worlds"]
 
 ex-range-study:
   points: 3
