@@ -81,8 +81,11 @@ sphinx:
     templates_path: ["_templates"]
     html_static_path: ["_static"]
     html_css_files: ["reading.css"]
-    # a display formula that scrolls in its own box becomes a Tab stop (math_scroll.js)
-    html_js_files: ["math_scroll.js"]
+    # a display formula that scrolls in its own box becomes a Tab stop, a fold's button is named
+    # by its claim, a long signature's arguments are a list (_static/reading.js)
+    html_js_files: ["reading.js"]
+    # no module index page: the lib reference is the index (its page lists every module)
+    html_domain_indices: false
     # copy buttons on code only: every printed output had one too, 32 Tab stops before
     # chapter 1's first slider
     copybutton_selector: "div.cell_input div.highlight pre"

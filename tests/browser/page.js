@@ -154,6 +154,8 @@
     // one box's faults: [how, by how many px] or null
     const faults = (el, cs, inArticle) => {
       const found = [];
+      // a closed disclosure (a folded cell) hides its content by design: nothing is clipped
+      if (el.tagName === 'DETAILS' && !el.open) return found;
       const sx = el.scrollWidth - el.clientWidth, sy = el.scrollHeight - el.clientHeight;
       const scrollX = /auto|scroll/.test(cs.overflowX), scrollY = /auto|scroll/.test(cs.overflowY);
       if (scrollX && sx > 1) found.push(['scrolls sideways', sx]);
