@@ -860,8 +860,9 @@ def test_a_thread_hog_leaves_a_sandbox_beside_it_its_own_process_slots(tmp_path)
         runtime.mkdir()
         uid = sandbox.new_uid()
         sandbox.give_away(uid, home, runtime)
-        places[who] = sandbox.command([sys.executable, "-c", HOG if who == "hog" else HONEST],
-                                      home, runtime, limits, uid=uid)
+        places[who] = sandbox.command(
+            [sys.executable, "-c", HOG if who == "hog" else HONEST], home, runtime, limits, uid=uid
+        )
     hog = subprocess.Popen(places["hog"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         deadline = time.monotonic() + 60

@@ -674,8 +674,7 @@ def submissions(folder):
     noted; the grader's own outputs and checkpoints aside."""
     folder = Path(folder)
     found = [
-        (_shown(name), _shown(student), path, note)
-        for name, student, path, note in _walk(folder)
+        (_shown(name), _shown(student), path, note) for name, student, path, note in _walk(folder)
     ]
     return found
 

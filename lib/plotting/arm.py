@@ -41,9 +41,7 @@ def end_on_axes(elev, azim, *, share=END_ON):
     return [k for k in range(3) if np.sqrt(max(0.0, 1.0 - towards[k] ** 2)) < share]
 
 
-def setup_arm_axes(
-    ax, *, reach=None, z_min=0.0, elev=25, azim=-60, zoom=1.15, arm=lynxmotion.AL5B
-):
+def setup_arm_axes(ax, *, reach=None, z_min=0.0, elev=25, azim=-60, zoom=1.15, arm=lynxmotion.AL5B):
     """Fix limits, equal aspect, labels and view of a 3-D axis for the arm (by default the
     AL5B); ``reach`` [m] defaults to the arm's ``a3 + a4 + d5``. An axis the view sees end-on
     (:func:`end_on_axes`, as y from the side at ``elev=0, azim=-90``) keeps its grid but draws
@@ -220,9 +218,7 @@ def update_arm(artists, q):
 
 
 @for_phone
-def arm_figure(
-    q, *, show_frames=True, title=None, figsize=(5.5, 5.0), arm=lynxmotion.AL5B, **view
-):
+def arm_figure(q, *, show_frames=True, title=None, figsize=(5.5, 5.0), arm=lynxmotion.AL5B, **view):
     """A figure of the arm at ``q`` (5,) [rad], frames drawn; returns ``(fig, ax)``."""
     fig = plt.figure(figsize=figsize)
     ax = setup_arm_axes(fig.add_subplot(projection="3d"), arm=arm, **view)
