@@ -228,6 +228,9 @@
       (b.querySelector('button.toggle-button') || b.querySelector('.admonition-title')).click();
     await until(() => blocks.every(b => shown(b.querySelector('section'))), 5000);
     await decoded(blocks.flatMap(b => [...b.querySelectorAll('img')]));
+    // an opening solution fades in: axe reads colours once every animation has ended
+    await Promise.all(document.getAnimations().map(a => a.finished.catch(() => null)));
+    await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
     return {solutions: blocks.length,
             open: blocks.filter(b => shown(b.querySelector('section'))).length};
   };
